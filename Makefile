@@ -1,0 +1,28 @@
+# Thin wrapper: `make verify` (the main job) and `make test` (the tests), from a fresh Debian 12 clone.
+PACKAGES := cmake g++ make libeigen3-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev \
+            libfmt-dev libgtest-dev
+BUILD    := build
+JOBS     := $(shell nproc 2>/dev/null || echo 2)
+VERIFY_ARGS ?=
+
+.PHONY: all deps build verify test clean
+
+all: build
+
+deps:
+	@./tools/install-deps.sh $(PACKAGES)
+
+$(BUILD)/CMakeCache.txt: | deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+verify: build
+	./$(BUILD)/demcheck verify --out reports/verify $(VERIFY_ARGS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,92 @@
+// The scenario value: what a scenario file says, validated and expanded into cases.
+// One Case is one simulation (one model, one sweep value). Every code (solver, references) consumes
+// a Case; nothing downstream re-reads the TOML file.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "demcheck/solver/types.h"
+
+namespace demcheck {
+
+// The seven two-body tests of SPEC section 7. `kind` selects the observables and closed forms.
+enum class TestKind { stack, cohesion, normal_impact, oblique_impact, sliding, rolling, spinning };
+
+const char* to_string(TestKind k);
+
+struct BodySpec {
+  std::string name;
+  Shape shape = Shape::sphere;
+  Motion motion = Motion::free;
+  std::string material;            // key into Case::materials
+  double radius = 0.0;             // sphere [m]
+  double mass = 0.0;               // sphere, box [kg]
+  Vec3 half_extents = Vec3::Zero();  // box [m]
+  double corner_radius = 0.1;      // box: curvature radius of each corner contact [m]
+  Vec3 position = Vec3::Zero();    // sphere/box centre; a point on the plate
+  Vec3 normal = Vec3::UnitZ();     // plate: unit outward normal (the side bodies live on)
+  Vec3 velocity = Vec3::Zero();    // [m/s]
+  Vec3 angular_velocity = Vec3::Zero();  // [rad/s]
+};
+
+// A tolerance on one metric, as stated in the scenario file. Models not listed are reported
+// (status "info"), not asserted.
+struct Tolerance {
+  std::string metric;
+  std::string kind = "abs";        // "abs" | "rel"
+  double value = 0.0;
+  std::vector<std::string> models; // empty = all models
+  std::string why;                 // the reason for the value, as written in the file
+};
+
+// Parameters of observable extraction (harness/observables), per test kind. All optional with the
+// defaults documented in docs/scenarios.md.
+struct ObserveParams {
+  double stop_speed = 1e-3;        // [m/s] a body has stopped once its speed stays below this
+  double stop_spin = 1e-3;         // [rad/s] a body has stopped spinning below this
+  double window_start = 0.0;       // [s] torque statistics start here (skip the settling transient)
+  double roll_tolerance = 1e-3;    // [m/s] |v - w r| below this counts as rolling without slip
+  double saturation_tolerance = 1e-3;  // relative: omega' within this of its plateau is saturated
+};
+
+struct Case {
+  std::string source_file;         // scenario file it came from
+  std::string test;                // results.json "test", e.g. "normal_impact"
+  TestKind kind = TestKind::normal_impact;
+  std::string label;               // results.json "case", e.g. "e=0.50"
+  std::string sweep_name;          // e.g. "e" (empty if no sweep)
+  double sweep_value = 0.0;
+
+  NormalModel model = NormalModel::hooke;
+  TangentialMode tangential = TangentialMode::multistep;
+  CoulombReset coulomb_reset = CoulombReset::spring;  // what the Coulomb clip does to delta_t (types.h)
+  bool no_tension = false;         // clamp F_n >= 0 (SPEC section 2)
+  double characteristic_velocity = 1.0;  // v_c [m/s] of the Hooke stiffness (SPEC section 2)
+
+  double dt = 1e-5;                // [s]
+  double duration = 1.0;           // [s] after the launch at t = 0
+  double settle_time = 0.0;        // [s] before t = 0 the free bodies settle at rest under gravity;
+                                   //     they receive their velocities at t = 0 (the launch)
+  int record_every = 1;            // keep every n-th step in the trajectory
+  Vec3 gravity = Vec3::Zero();     // [m/s^2]
+  double gravity_start = 0.0;      // [s] gravity acts from this time on (test 2); 0 = also while settling
+
+  std::map<std::string, Material> materials;
+  std::vector<BodySpec> bodies;
+  ObserveParams observe;
+};
+
+struct Scenario {
+  std::string source_file;
+  std::string test;
+  TestKind kind = TestKind::normal_impact;
+  std::string description;
+  std::vector<Case> cases;         // models x sweep values, in file order
+  std::vector<Tolerance> tolerances;
+  std::map<std::string, std::string> notes;  // metric -> explanation written in the file
+};
+
+}  // namespace demcheck

@@ -1,0 +1,26 @@
+// A runner turns a Case into a Trajectory. The solver runner lives here; reference codes add theirs
+// under references/<code>/ with the same signature.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "demcheck/harness/case.h"
+#include "demcheck/harness/trajectory.h"
+
+namespace demcheck {
+
+struct RunOutput {
+  Trajectory trajectory;
+  std::vector<std::string> warnings;  // e.g. a time step above t_c/15
+  std::string status = "ok";          // "ok" | "failed" (then `log` says why)
+  std::string log;
+};
+
+// Runs the case through demcheck's own solver (solver/).
+RunOutput run_solver(const Case& c);
+
+// Time-step check of SPEC 6: dt must not exceed t_c/15 of the stiffest contact.
+constexpr double kStepsPerContactTime = 15.0;
+
+}  // namespace demcheck

@@ -1,0 +1,30 @@
+// Scenario files (TOML, written by people) -> the validated Scenario value of case.h.
+// The file format, every key with its unit, default and range, and the sweep rules are documented in
+// docs/scenarios.md. Nothing is simulated or written here.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "demcheck/harness/case.h"
+
+namespace demcheck {
+
+// Any problem with a scenario file. what() is "FILE:LINE: KEY: what was expected", e.g.
+// "scenarios/impact.toml:12: bodies.ball.radius: expected a number > 0, got -0.5".
+struct ScenarioError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Reads and validates the whole file, expands models x sweep values into cases (model-major).
+Scenario load_scenario(const std::string& path);
+
+// The same from text; `source_name` is the FILE of messages and Case::source_file.
+Scenario parse_scenario(std::string_view toml_text, const std::string& source_name);
+
+// "stack", "cohesion", ... -> TestKind (the inverse of to_string(TestKind)); nullopt otherwise.
+std::optional<TestKind> parse_test_kind(std::string_view name);
+
+}  // namespace demcheck

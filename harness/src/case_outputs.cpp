@@ -1,0 +1,72 @@
+// Per-case outputs of `demcheck run`: the trajectory as CSV and the observables as JSON.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "demcheck/harness/file_io.h"
+#include "demcheck/harness/verify.h"
+
+namespace demcheck {
+
+namespace {
+
+std::string folder_name(const Case& c) {
+  std::string name = std::string(to_string(c.model)) + "_" + c.label;
+  for (char& ch : name)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '_')) ch = '_';
+  return name;
+}
+
+std::string vec(const Vec3& v) { return fmt::format("{:.17g},{:.17g},{:.17g}", v.x(), v.y(), v.z()); }
+
+// One row per (frame, body): t, body, position, velocity, angular velocity, force, torque.
+std::string bodies_csv(const Trajectory& t) {
+  std::string out = "t,body,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz\n";
+  for (const Frame& f : t.frames)
+    for (std::size_t b = 0; b < f.bodies.size(); ++b) {
+      const BodySample& s = f.bodies[b];
+      out += fmt::format("{:.17g},{},{},{},{},{},{}\n", f.time, t.body_names[b], vec(s.position), vec(s.velocity),
+                         vec(s.angular_velocity), vec(s.force), vec(s.torque));
+    }
+  return out;
+}
+
+// One row per (frame, contact point): overlap, normal, forces on j, torques on i, sliding flag.
+std::string contacts_csv(const Trajectory& t) {
+  std::string out =
+      "t,body_i,body_j,point,overlap,nx,ny,nz,fn_x,fn_y,fn_z,fc_x,fc_y,fc_z,ft_x,ft_y,ft_z,"
+      "mr_x,mr_y,mr_z,mt_x,mt_y,mt_z,sliding\n";
+  for (const Frame& f : t.frames)
+    for (const ContactSample& s : f.contacts)
+      out += fmt::format("{:.17g},{},{},{},{:.17g},{},{},{},{},{},{},{}\n", f.time, t.body_names[s.body_i],
+                         t.body_names[s.body_j], s.point, s.overlap, vec(s.normal), vec(s.normal_force),
+                         vec(s.cohesion_force), vec(s.tangential_force), vec(s.rolling_torque),
+                         vec(s.spinning_torque), s.sliding ? 1 : 0);
+  return out;
+}
+
+}  // namespace
+
+void write_case_outputs(const CaseResult& result, const std::string& dir) {
+  const Case& c = *result.source;
+  const std::filesystem::path folder = std::filesystem::path(dir) / folder_name(c);
+  std::filesystem::create_directories(folder);
+  write_file_atomically((folder / "trajectory.csv").string(), bodies_csv(result.run.trajectory));
+  write_file_atomically((folder / "contacts.csv").string(), contacts_csv(result.run.trajectory));
+  nlohmann::json j;
+  j["test"] = c.test;
+  j["case"] = c.label;
+  j["model"] = to_string(c.model);
+  j["code"] = "solver";
+  j["status"] = result.run.status;
+  j["warnings"] = result.run.warnings;
+  nlohmann::json values = nlohmann::json::object();
+  for (const auto& [metric, value] : result.observables.values)
+    values[metric] = std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+  j["observables"] = values;
+  j["notes"] = result.observables.notes;
+  write_file_atomically((folder / "observables.json").string(), j.dump(2) + "\n");
+}
+
+}  // namespace demcheck

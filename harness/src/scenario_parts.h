@@ -1,0 +1,69 @@
+// Internal to the scenario parser: one reader per part of the file. scenario.cpp calls them in order;
+// the formats they accept are documented in docs/scenarios.md.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenario_reader.h"
+
+namespace demcheck::scenario_detail {
+
+// ---- scenario_sections.cpp: [test], [run], [gravity], [observe], [tolerances], [notes] ----
+
+struct TestSection {
+  std::string name;
+  TestKind kind = TestKind::normal_impact;
+  std::string description;
+  std::string case_label;  // used when there is no [sweep]
+};
+TestSection read_test(const Section& root, bool has_sweep);
+
+// [run] into `c`; returns run.models in file order.
+std::vector<NormalModel> read_run(const Section& root, Case& c);
+void read_gravity(const Section& root, Case& c);
+void read_observe(const Section& root, Case& c);
+
+// In file order. `models` are run.models: a tolerance may only name those.
+std::vector<Tolerance> read_tolerances(const Section& root, const std::vector<NormalModel>& models);
+std::map<std::string, std::string> read_notes(const Section& root);
+
+// ---- scenario_bodies.cpp: [materials.*], [bodies.*] ----
+
+std::map<std::string, Material> read_materials(const Section& root);
+// In file order; every body's material must be one of `materials`.
+std::vector<BodySpec> read_bodies(const Section& root, const std::map<std::string, Material>& materials);
+
+// ---- scenario_sweep.cpp: [sweep] ----
+
+// One step of a sweep target path: a key of a table or an index into an array.
+struct PathStep {
+  std::string key;
+  std::optional<std::size_t> index;
+};
+
+// One value of the sweep and the line of the entry (values, linspace, ranges[k]) that produced it.
+struct SweepPoint {
+  double value = 0.0;
+  int line = 0;
+};
+
+struct Sweep {
+  std::string name;              // "e"
+  std::string target;            // "materials.bead.restitution", as written
+  std::vector<PathStep> path;    // target, split
+  bool target_is_integer = false;  // keep integer keys (record_every) integers when values allow
+  int digits = 2;
+  std::vector<SweepPoint> points;  // sorted ascending, duplicates dropped
+};
+
+// Reads and checks [sweep] against the file's tree (the target must exist and be numeric).
+std::optional<Sweep> read_sweep(const Section& root);
+// Replaces the target's value in the tree, so that the section readers validate it like any key.
+void write_sweep_value(toml::table& root, const Sweep& sweep, double value);
+// "e=0.50": the case label of one sweep value.
+std::string sweep_label(const Sweep& sweep, double value);
+
+}  // namespace demcheck::scenario_detail

@@ -1,0 +1,194 @@
+// [test], [run], [gravity], [observe], [tolerances], [notes] of a scenario file.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+
+#include "scenario_parts.h"
+
+namespace demcheck::scenario_detail {
+
+namespace {
+
+constexpr std::array<Keyword<NormalModel>, 3> kModels{{
+    {"hooke", NormalModel::hooke},
+    {"hertz", NormalModel::hertz},
+    {"flores", NormalModel::flores},
+}};
+
+constexpr std::array<Keyword<TangentialMode>, 2> kTangentialModes{{
+    {"multistep", TangentialMode::multistep},
+    {"onestep", TangentialMode::onestep},
+}};
+constexpr std::array<Keyword<CoulombReset>, 2> kCoulombResets{{
+    {"spring", CoulombReset::spring},
+    {"spring_and_dashpot", CoulombReset::spring_and_dashpot},
+}};
+
+constexpr std::array<TestKind, 7> kTestKinds{
+    TestKind::stack,   TestKind::cohesion, TestKind::normal_impact, TestKind::oblique_impact,
+    TestKind::sliding, TestKind::rolling,  TestKind::spinning,
+};
+
+constexpr std::array<std::string_view, 4> kTestKeys{"name", "kind", "description", "case"};
+constexpr std::array<std::string_view, 9> kRunKeys{
+    "models",   "tangential", "coulomb_reset", "no_tension",  "characteristic_velocity",
+    "dt",       "duration",   "settle_time",   "record_every"};
+constexpr std::array<std::string_view, 3> kGravityKeys{"magnitude", "direction", "start_time"};
+constexpr std::array<std::string_view, 5> kObserveKeys{
+    "stop_speed", "stop_spin", "window_start", "roll_tolerance", "saturation_tolerance"};
+constexpr std::array<std::string_view, 4> kToleranceKeys{"kind", "value", "models", "why"};
+constexpr std::array<std::string_view, 2> kToleranceKinds{"abs", "rel"};
+
+constexpr IntBound kRecordEvery{1, std::numeric_limits<int>::max()};
+const Vec3 kDefaultGravityDirection{0.0, 0.0, -1.0};
+
+std::vector<std::string_view> test_kind_names() {
+  std::vector<std::string_view> names;
+  for (TestKind k : kTestKinds) names.push_back(to_string(k));
+  return names;
+}
+
+std::vector<std::string_view> model_names(const std::vector<NormalModel>& models) {
+  std::vector<std::string_view> names;
+  for (NormalModel m : models) names.push_back(to_string(m));
+  return names;
+}
+
+}  // namespace
+
+TestSection read_test(const Section& root, bool has_sweep) {
+  const Section test = root.section("test");
+  test.allow_only(kTestKeys);
+  TestSection out;
+  out.name = test.string("name");
+  const std::vector<std::string_view> kinds = test_kind_names();
+  if (test.has("kind")) {
+    out.kind = kTestKinds[test.reader().choice(*test.find("kind"), test.key("kind"), kinds)];
+  } else if (const auto kind = parse_test_kind(out.name)) {
+    out.kind = *kind;
+  } else {
+    test.fail_missing("kind", fmt::format("{} (test.name \"{}\" is not a test kind)",
+                                          expect_one_of(kinds), out.name));
+  }
+  out.description = test.text_or("description", "");
+  if (has_sweep && test.has("case")) {
+    test.fail("case", "expected no case label when there is a [sweep] (the sweep names the cases)");
+  }
+  out.case_label = test.string_or("case", "base");
+  return out;
+}
+
+std::vector<NormalModel> read_run(const Section& root, Case& c) {
+  const Section run = root.section("run");
+  run.allow_only(kRunKeys);
+
+  const std::string models_expected = "a non-empty array of " + join(model_names({
+      NormalModel::hooke, NormalModel::hertz, NormalModel::flores}));
+  const toml::node* models_node = run.find("models");
+  if (models_node == nullptr) run.fail_missing("models", models_expected);
+  const toml::array& array = run.reader().array(*models_node, run.key("models"), models_expected);
+  std::vector<NormalModel> models;
+  for (std::size_t k = 0; k < array.size(); ++k) {
+    const std::string key = fmt::format("{}[{}]", run.key("models"), k);
+    const NormalModel m = run.reader().keyword(array[k], key, kModels);
+    if (std::find(models.begin(), models.end(), m) != models.end()) {
+      run.reader().fail_at(array[k], key,
+                           fmt::format("expected each model at most once, got \"{}\" again", to_string(m)));
+    }
+    models.push_back(m);
+  }
+
+  const Case defaults;
+  c.tangential = run.keyword_or("tangential", kTangentialModes, defaults.tangential);
+  c.coulomb_reset = run.keyword_or("coulomb_reset", kCoulombResets, defaults.coulomb_reset);
+  c.no_tension = run.boolean_or("no_tension", defaults.no_tension);
+  c.characteristic_velocity =
+      run.number_or("characteristic_velocity", kPositive, defaults.characteristic_velocity);
+  c.dt = run.number("dt", kPositive);
+  c.duration = run.number("duration", kPositive);
+  if (c.dt > c.duration) {
+    run.fail("dt", fmt::format("expected a time step no longer than run.duration ({} s), got {}",
+                               format_number(c.duration), format_number(c.dt)));
+  }
+  c.settle_time = run.number_or("settle_time", kNonNegative, defaults.settle_time);
+  c.record_every = run.integer_or("record_every", kRecordEvery, defaults.record_every);
+  return models;
+}
+
+void read_gravity(const Section& root, Case& c) {
+  const auto gravity = root.section_if("gravity");
+  if (!gravity) return;  // Case defaults: no gravity
+  gravity->allow_only(kGravityKeys);
+  const double magnitude = gravity->number_or("magnitude", kNonNegative, 0.0);
+  c.gravity = magnitude * gravity->direction_or("direction", kDefaultGravityDirection);
+  c.gravity_start = gravity->number_or("start_time", kNonNegative, 0.0);
+}
+
+void read_observe(const Section& root, Case& c) {
+  const auto observe = root.section_if("observe");
+  if (!observe) return;  // ObserveParams defaults
+  observe->allow_only(kObserveKeys);
+  ObserveParams& p = c.observe;
+  p.stop_speed = observe->number_or("stop_speed", kPositive, p.stop_speed);
+  p.stop_spin = observe->number_or("stop_spin", kPositive, p.stop_spin);
+  p.window_start = observe->number_or("window_start", kNonNegative, p.window_start);
+  if (p.window_start >= c.duration) {
+    observe->fail("window_start",
+                  fmt::format("expected a time >= 0 and < run.duration ({} s), got {}",
+                              format_number(c.duration), format_number(p.window_start)));
+  }
+  p.roll_tolerance = observe->number_or("roll_tolerance", kPositive, p.roll_tolerance);
+  p.saturation_tolerance =
+      observe->number_or("saturation_tolerance", kPositive, p.saturation_tolerance);
+}
+
+std::vector<Tolerance> read_tolerances(const Section& root, const std::vector<NormalModel>& models) {
+  std::vector<Tolerance> out;
+  const auto tolerances = root.section_if("tolerances");
+  if (!tolerances) return out;
+  const std::vector<std::string_view> run_models = model_names(models);
+  for (const auto& [metric, t] : tolerances->subsections()) {
+    t.allow_only(kToleranceKeys);
+    Tolerance tol;
+    tol.metric = metric;
+    const toml::node* kind = t.find("kind");
+    if (kind == nullptr) t.fail_missing("kind", expect_one_of(kToleranceKinds));
+    tol.kind = kToleranceKinds[t.reader().choice(*kind, t.key("kind"), kToleranceKinds)];
+    tol.value = t.number("value", kPositive);
+    if (const toml::node* list = t.find("models")) {
+      const std::string expected = "a non-empty array of models from run.models (" + join(run_models) + ")";
+      const toml::array& array = t.reader().array(*list, t.key("models"), expected);
+      for (std::size_t k = 0; k < array.size(); ++k) {
+        const std::string key = fmt::format("{}[{}]", t.key("models"), k);
+        const std::string name = t.reader().string(array[k], key);
+        if (std::find(run_models.begin(), run_models.end(), name) == run_models.end()) {
+          t.reader().fail_at(array[k], key,
+                             fmt::format("expected one of the models in run.models ({}), got {}{}",
+                                         join(run_models), describe(array[k]),
+                                         did_you_mean(name, run_models)));
+        }
+        if (std::find(tol.models.begin(), tol.models.end(), name) != tol.models.end()) {
+          t.reader().fail_at(array[k], key,
+                             fmt::format("expected each model at most once, got \"{}\" again", name));
+        }
+        tol.models.push_back(name);
+      }
+    }
+    tol.why = t.string("why");
+    out.push_back(std::move(tol));
+  }
+  return out;
+}
+
+std::map<std::string, std::string> read_notes(const Section& root) {
+  std::map<std::string, std::string> out;
+  const auto notes = root.section_if("notes");
+  if (!notes) return out;
+  for (const Entry& e : in_file_order(notes->table())) {
+    out[e.key] = notes->reader().string(*e.node, notes->key(e.key));
+  }
+  return out;
+}
+
+}  // namespace demcheck::scenario_detail

@@ -1,0 +1,135 @@
+// Closed-form predictions for the seven two-body tests of Sunday et al. 2020 (SPEC section 7).
+// Pure functions, SI units. Each cites the SPEC section and the paper equation (its LaTeX label,
+// "P-eq ...") it implements. Written independently of solver/: the harness compares the two.
+#pragma once
+
+#include <limits>
+
+#include "demcheck/solver/types.h"
+
+namespace demcheck::analytic {
+
+// A plate's radius and a plate's or fixed body's mass (SPEC section 1).
+inline constexpr double infinity = std::numeric_limits<double>::infinity();
+
+// ---- Effective values (SPEC 1) -------------------------------------------------------------
+// P-eq app_R: R = (1/r_i + 1/r_j)^-1; r_j = infinity (plate) gives R = r_i.
+double effective_radius(double r_i, double r_j);
+// P-eq app_M: M = (1/m_i + 1/m_j)^-1; m_j = infinity (plate, fixed body) gives M = m_i.
+double effective_mass(double m_i, double m_j);
+// P-eq app_E: E* = ((1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j)^-1.
+double effective_young(double young_i, double poisson_i, double young_j, double poisson_j);
+// SPEC 1 (corrected P-eq app_G, Mindlin): G* = (2(2 - nu_i)(1 + nu_i)/E_i + 2(2 - nu_j)(1 + nu_j)/E_j)^-1.
+double effective_shear(double young_i, double poisson_i, double young_j, double poisson_j);
+
+// ---- Normal stiffness, damping and static overlap (SPEC 2) -------------------------------
+// P-eq app_hooke: k_n = 16/15 E* sqrt(R) (15 M v_c^2 / (16 E* sqrt(R)))^(1/5).
+double hooke_stiffness(double effective_young, double effective_radius, double effective_mass,
+                       double characteristic_velocity);
+// P-eq app_hertz (and app_flores): k_n = 4/3 E* sqrt(R).
+double hertz_stiffness(double effective_young, double effective_radius);
+// P-eq app_hooke: g_n = sqrt(4 M k_n / (1 + (pi / ln e)^2)); e = 1 gives 0, e -> 0 uses ln(eps)
+// with eps the double machine epsilon (SPEC 2 "Limits", Chrono's clamp).
+double hooke_damping(double effective_mass, double normal_stiffness, double restitution);
+
+// Static overlap under a steady compressive load F (damping and cohesion play no part at rest):
+// P-eq app_hooke: k_n d = F  ->  d = F / k_n.
+double hooke_static_overlap(double load, double normal_stiffness);
+// P-eq app_hertz: k_n d^(3/2) = F  ->  d = (F / k_n)^(2/3).
+double hertz_static_overlap(double load, double normal_stiffness);
+// P-eq app_flores: elastic part k_n d^(3/2) as Hertz  ->  d = (F / k_n)^(2/3).
+double flores_static_overlap(double load, double normal_stiffness);
+
+// The pair's contact values that fix a static overlap.
+struct PairStiffness {
+  double effective_young = 0.0;          // E* [Pa]
+  double effective_radius = 0.0;         // R [m]
+  double effective_mass = 0.0;           // M [kg] (Hooke k_n only)
+  double characteristic_velocity = 1.0;  // v_c [m/s] (Hooke k_n only)
+};
+// The normal stiffness k_n of `model` (SPEC 2 table).
+double normal_stiffness(NormalModel model, const PairStiffness& pair);
+// The static overlap of `model` under `load` (one of the three above with that k_n).
+double static_overlap(NormalModel model, double load, const PairStiffness& pair);
+
+// ---- Test 3, normal impact: elastic Hertz collision (e = 1) -------------------------------
+// Energy balance 1/2 M v^2 = 2/5 k_n d_max^(5/2) with k_n = 4/3 E* sqrt(R) (P-eq app_hertz):
+// d_max = (15 M v^2 / (16 E* sqrt(R)))^(2/5), v the relative impact speed.
+double hertz_max_overlap(double effective_mass, double effective_radius, double effective_young,
+                         double impact_speed);
+// Hertz contact duration: t_c = 2.87 (M^2 / (R E*^2 v))^(1/5) (same law, integrated).
+double hertz_contact_time(double effective_mass, double effective_radius, double effective_young,
+                          double impact_speed);
+
+// ---- Test 4, oblique impact of a non-rotating sphere on a plate (SPEC 7) -----------------
+// P-eq two_body_phi: phi_th = atan(7/2 mu (1 + e)) [rad], from the plate normal.
+double threshold_angle(double friction, double restitution);
+// P-eq two_body_w: |w'| = 5/2 mu (1 + e) v_n / r (the paper's minus sign is the sense of spin).
+// Valid in the full-sliding regime (phi >= phi_th).
+double spin_after(double friction, double restitution, double normal_speed, double radius);
+// P-eq two_body_et: e_t = 1 - mu (1 + e) / tan(phi), the ratio of the centre's tangential speeds
+// after/before. Returns NaN for phi < phi_th: there the contact sticks before it ends, and for a
+// compliant contact the outcome depends on the tangential stiffness and damping (the tangential
+// spring may even reverse the contact-point velocity); no model-free closed form exists. The rigid
+// limit's 5/7 is not that of any compliant contact (SPEC 10, LAMMPS note).
+double tangential_restitution(double friction, double restitution, double impact_angle);
+
+// ---- Test 5, sliding (SPEC 7, P-eq two_body_d) -------------------------------------------
+// d = v0^2 / (2 mu g)
+double sliding_distance(double initial_speed, double friction, double gravity);
+// t = v0 / (mu g): constant deceleration mu g until rest.
+double sliding_stop_time(double initial_speed, double friction, double gravity);
+
+// ---- Test 6, rolling (SPEC 7 closed forms, SPEC 5 rolling torque) ------------------------
+// Moment of inertia of a solid sphere, I = 2/5 m r^2.
+double solid_sphere_inertia(double mass, double radius);
+
+struct RollingPrediction {
+  double slip_end_time = 0.0;    // [s] when v = w r
+  double slip_end_speed = 0.0;   // [m/s] centre speed then
+  double stop_time = 0.0;        // [s]
+  double stop_distance = 0.0;    // [m] centre travel from t = 0 to rest
+  double rolling_torque = 0.0;   // [N m] M_r = mu_r r m g
+};
+// A rigid sphere of radius r, mass m, inertia I, launched at v0 with no spin on a level plate.
+// Sliding: dv/dt = -mu g, dw/dt = (mu m g r - M_r) / I; slip ends at v = w r; then rolling without
+// slip decelerates at a = M_r / (r (m + I / r^2)). If M_r >= mu m g r the sphere never spins up
+// (the rolling torque cannot reverse the rotation, SPEC 5) and slides to rest: slip ends at rest.
+RollingPrediction rolling(double initial_speed, double friction, double rolling_friction,
+                          double radius, double mass, double gravity, double inertia);
+
+// ---- Test 7, spinning (SPEC 5, P-eq chrono_spin, chrono_rc) ------------------------------
+// Flat-plate contact radius r_c = sqrt(2 r d - d^2) (SPEC 5).
+double flat_contact_radius(double radius, double overlap);
+// |M_t| = mu_t r_c |F_n| (P-eq chrono_spin, unit direction factor).
+double spinning_torque(double spinning_friction, double contact_radius, double normal_force);
+// Constant torque decelerates the spin to rest at t = I w0 / M_t.
+double spin_stop_time(double inertia, double initial_spin, double torque);
+
+// ---- Test 2, cohesion (SPEC 4, SPEC 7) ----------------------------------------------------
+// P-eq chrono_fc_dmt: F_c = C_2 sqrt(R).
+double dmt_cohesion_force(double dmt_coefficient, double effective_radius);
+// P-eq chrono_fc_perko, chrono_fc_perko_c: F_c = A S^2 / (48 Omega^2) R.
+double perko_cohesion_force(double hamaker, double cleanliness, double separation,
+                            double effective_radius);
+// The constant cohesion force of one material's law at the pair's R (0 for none).
+double cohesion_force(const Cohesion& cohesion, double effective_radius);
+
+enum class Hold { holds, separates, knife_edge };
+// Relative width of the knife edge F_c == m g: inside it, the outcome is reported, not asserted.
+inline constexpr double knife_edge_relative_width = 1e-12;
+// A body of mass m hanging under gravity g from a fixed one by cohesion F_c holds iff F_c > m g
+// (SPEC 7 test 2); F_c == m g within knife_edge_relative_width is the knife edge.
+Hold cohesion_holds(double cohesion_force, double mass, double gravity);
+// Held at rest: elastic force k_n d^p = F_c - m g (repulsive, N); balance of the hanging body.
+double settled_elastic_force(double cohesion_force, double mass, double gravity);
+// Held at rest: elastic minus cohesion = -m g (the contact carries the weight in tension).
+double settled_net_force(double mass, double gravity);
+
+// ---- Time step (SPEC 6, P-eq pile_tc, pile_damping) --------------------------------------
+// xi = g_n / sqrt(4 M k_n)
+double hooke_damping_ratio(double normal_damping, double effective_mass, double normal_stiffness);
+// t_c = pi sqrt(M / (k_n (1 - xi^2))); infinite at critical damping (xi = 1).
+double hooke_contact_time(double effective_mass, double normal_stiffness, double normal_damping);
+
+}  // namespace demcheck::analytic

@@ -1,0 +1,249 @@
+#include "demcheck/analytic/closed_forms.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace demcheck::analytic {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+// 2.87: Hertz contact-time coefficient (integral of the elastic Hertz collision).
+constexpr double hertz_contact_time_coefficient = 2.87;
+// e below this uses ln(eps) (SPEC 2 "Limits"): the double machine epsilon, as Chrono does.
+constexpr double restitution_floor = std::numeric_limits<double>::epsilon();
+
+}  // namespace
+
+// P-eq app_R
+double effective_radius(double r_i, double r_j) { return 1.0 / (1.0 / r_i + 1.0 / r_j); }
+
+// P-eq app_M
+double effective_mass(double m_i, double m_j) { return 1.0 / (1.0 / m_i + 1.0 / m_j); }
+
+// P-eq app_E: E* = ((1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j)^-1
+double effective_young(double young_i, double poisson_i, double young_j, double poisson_j) {
+  return 1.0 / ((1.0 - poisson_i * poisson_i) / young_i + (1.0 - poisson_j * poisson_j) / young_j);
+}
+
+// SPEC 1, corrected P-eq app_G: G* = (2(2 - nu_i)(1 + nu_i)/E_i + 2(2 - nu_j)(1 + nu_j)/E_j)^-1
+double effective_shear(double young_i, double poisson_i, double young_j, double poisson_j) {
+  const double compliance_i = 2.0 * (2.0 - poisson_i) * (1.0 + poisson_i) / young_i;
+  const double compliance_j = 2.0 * (2.0 - poisson_j) * (1.0 + poisson_j) / young_j;
+  return 1.0 / (compliance_i + compliance_j);
+}
+
+// P-eq app_hooke: k_n = 16/15 E* sqrt(R) (15 M v_c^2 / (16 E* sqrt(R)))^(1/5)
+double hooke_stiffness(double effective_young, double effective_radius, double effective_mass,
+                       double characteristic_velocity) {
+  const double e_sqrt_r = effective_young * std::sqrt(effective_radius);
+  const double v2 = characteristic_velocity * characteristic_velocity;
+  return 16.0 / 15.0 * e_sqrt_r * std::pow(15.0 * effective_mass * v2 / (16.0 * e_sqrt_r), 0.2);
+}
+
+// P-eq app_hertz: k_n = 4/3 E* sqrt(R)
+double hertz_stiffness(double effective_young, double effective_radius) {
+  return 4.0 / 3.0 * effective_young * std::sqrt(effective_radius);
+}
+
+// P-eq app_hooke: g_n = sqrt(4 M k_n / (1 + (pi / ln e)^2)); SPEC 2 limits for e = 0 and e = 1.
+double hooke_damping(double effective_mass, double normal_stiffness, double restitution) {
+  if (restitution >= 1.0) return 0.0;
+  const double log_e = std::log(std::max(restitution, restitution_floor));
+  const double ratio = pi / log_e;
+  return std::sqrt(4.0 * effective_mass * normal_stiffness / (1.0 + ratio * ratio));
+}
+
+// P-eq app_hooke at rest: k_n d = F
+double hooke_static_overlap(double load, double normal_stiffness) {
+  return load / normal_stiffness;
+}
+
+// P-eq app_hertz at rest: k_n d^(3/2) = F
+double hertz_static_overlap(double load, double normal_stiffness) {
+  return std::pow(load / normal_stiffness, 2.0 / 3.0);
+}
+
+// P-eq app_flores at rest: k_n d^(3/2) = F (the hysteresis term vanishes with v_n)
+double flores_static_overlap(double load, double normal_stiffness) {
+  return std::pow(load / normal_stiffness, 2.0 / 3.0);
+}
+
+// SPEC 2 table
+double normal_stiffness(NormalModel model, const PairStiffness& pair) {
+  switch (model) {
+    case NormalModel::hooke:
+      return hooke_stiffness(pair.effective_young, pair.effective_radius, pair.effective_mass,
+                             pair.characteristic_velocity);
+    case NormalModel::hertz:
+    case NormalModel::flores:
+      return hertz_stiffness(pair.effective_young, pair.effective_radius);
+  }
+  throw std::invalid_argument("normal_stiffness: unknown normal model");
+}
+
+double static_overlap(NormalModel model, double load, const PairStiffness& pair) {
+  const double k_n = normal_stiffness(model, pair);
+  switch (model) {
+    case NormalModel::hooke: return hooke_static_overlap(load, k_n);
+    case NormalModel::hertz: return hertz_static_overlap(load, k_n);
+    case NormalModel::flores: return flores_static_overlap(load, k_n);
+  }
+  throw std::invalid_argument("static_overlap: unknown normal model");
+}
+
+// 1/2 M v^2 = 8/15 E* sqrt(R) d_max^(5/2)  ->  d_max = (15 M v^2 / (16 E* sqrt(R)))^(2/5)
+double hertz_max_overlap(double effective_mass, double effective_radius, double effective_young,
+                         double impact_speed) {
+  const double e_sqrt_r = effective_young * std::sqrt(effective_radius);
+  return std::pow(15.0 * effective_mass * impact_speed * impact_speed / (16.0 * e_sqrt_r), 0.4);
+}
+
+// t_c = 2.87 (M^2 / (R E*^2 v))^(1/5)
+double hertz_contact_time(double effective_mass, double effective_radius, double effective_young,
+                          double impact_speed) {
+  const double base = effective_mass * effective_mass /
+                      (effective_radius * effective_young * effective_young * impact_speed);
+  return hertz_contact_time_coefficient * std::pow(base, 0.2);
+}
+
+// P-eq two_body_phi: phi_th = atan(7/2 mu (1 + e))
+double threshold_angle(double friction, double restitution) {
+  return std::atan(3.5 * friction * (1.0 + restitution));
+}
+
+// P-eq two_body_w: |w'| = 5/2 mu (1 + e) v_n / r
+double spin_after(double friction, double restitution, double normal_speed, double radius) {
+  return 2.5 * friction * (1.0 + restitution) * std::abs(normal_speed) / radius;
+}
+
+// P-eq two_body_et: e_t = 1 - mu (1 + e) / tan(phi), phi >= phi_th only (see header)
+double tangential_restitution(double friction, double restitution, double impact_angle) {
+  if (impact_angle < threshold_angle(friction, restitution)) return nan;
+  return 1.0 - friction * (1.0 + restitution) / std::tan(impact_angle);
+}
+
+// P-eq two_body_d: d = v0^2 / (2 mu g)
+double sliding_distance(double initial_speed, double friction, double gravity) {
+  return initial_speed * initial_speed / (2.0 * friction * gravity);
+}
+
+// v(t) = v0 - mu g t = 0
+double sliding_stop_time(double initial_speed, double friction, double gravity) {
+  return initial_speed / (friction * gravity);
+}
+
+// Solid sphere: I = 2/5 m r^2
+double solid_sphere_inertia(double mass, double radius) { return 0.4 * mass * radius * radius; }
+
+// SPEC 7 closed forms for tests 6 and 7; M_r = mu_r r F_n with F_n = m g (SPEC 5).
+RollingPrediction rolling(double initial_speed, double friction, double rolling_friction,
+                          double radius, double mass, double gravity, double inertia) {
+  RollingPrediction out;
+  const double normal_force = mass * gravity;
+  out.rolling_torque = rolling_friction * radius * normal_force;
+  // While sliding: dv/dt = -mu g, dw/dt = (mu m g r - M_r) / I.
+  const double deceleration = friction * gravity;
+  const double spin_up = (friction * normal_force * radius - out.rolling_torque) / inertia;
+  if (spin_up <= 0.0) {
+    // The rolling torque holds the spin at zero; the sphere slides to rest (P-eq two_body_d).
+    out.slip_end_time = sliding_stop_time(initial_speed, friction, gravity);
+    out.slip_end_speed = 0.0;
+    out.stop_time = out.slip_end_time;
+    out.stop_distance = sliding_distance(initial_speed, friction, gravity);
+    return out;
+  }
+  // Slip ends when v0 - mu g t = (dw/dt) t r.
+  const double t1 = initial_speed / (deceleration + spin_up * radius);
+  out.slip_end_time = t1;
+  out.slip_end_speed = initial_speed - deceleration * t1;
+  const double slide_distance = initial_speed * t1 - 0.5 * deceleration * t1 * t1;
+  // Rolling without slip: a = M_r / (r (m + I / r^2)).
+  const double rolling_deceleration =
+      out.rolling_torque / (radius * (mass + inertia / (radius * radius)));
+  if (rolling_deceleration <= 0.0) {
+    // mu_r = 0: a rigid sphere rolls forever.
+    out.stop_time = infinity;
+    out.stop_distance = infinity;
+    return out;
+  }
+  const double v1 = out.slip_end_speed;
+  out.stop_time = t1 + v1 / rolling_deceleration;
+  out.stop_distance = slide_distance + v1 * v1 / (2.0 * rolling_deceleration);
+  return out;
+}
+
+// SPEC 5: against a plate r_c = sqrt(2 r d - d^2)
+double flat_contact_radius(double radius, double overlap) {
+  return std::sqrt(2.0 * radius * overlap - overlap * overlap);
+}
+
+// P-eq chrono_spin: |M_t| = mu_t r_c |F_n|
+double spinning_torque(double spinning_friction, double contact_radius, double normal_force) {
+  return spinning_friction * contact_radius * std::abs(normal_force);
+}
+
+// I dw/dt = -M_t  ->  t = I w0 / M_t
+double spin_stop_time(double inertia, double initial_spin, double torque) {
+  return inertia * std::abs(initial_spin) / torque;
+}
+
+// P-eq chrono_fc_dmt: F_c = C_2 sqrt(R)
+double dmt_cohesion_force(double dmt_coefficient, double effective_radius) {
+  return dmt_coefficient * std::sqrt(effective_radius);
+}
+
+// P-eq chrono_fc_perko, chrono_fc_perko_c: F_c = A S^2 / (48 Omega^2) R
+double perko_cohesion_force(double hamaker, double cleanliness, double separation,
+                            double effective_radius) {
+  const double c3 = hamaker * cleanliness * cleanliness / (48.0 * separation * separation);
+  return c3 * effective_radius;
+}
+
+// SPEC 4: constant C_1, DMT, Perko
+double cohesion_force(const Cohesion& cohesion, double effective_radius) {
+  switch (cohesion.model) {
+    case CohesionModel::none: return 0.0;
+    case CohesionModel::constant: return cohesion.constant_force;
+    case CohesionModel::dmt: return dmt_cohesion_force(cohesion.dmt_coefficient, effective_radius);
+    case CohesionModel::perko:
+      return perko_cohesion_force(cohesion.hamaker, cohesion.cleanliness, cohesion.separation,
+                                  effective_radius);
+  }
+  throw std::invalid_argument("cohesion_force: unknown cohesion model");
+}
+
+// SPEC 7 test 2: holds iff F_c > m g; F_c == m g is reported, not asserted.
+Hold cohesion_holds(double cohesion_force, double mass, double gravity) {
+  const double weight = mass * gravity;
+  const double scale = std::max(std::abs(cohesion_force), std::abs(weight));
+  if (std::abs(cohesion_force - weight) <= knife_edge_relative_width * scale) {
+    return Hold::knife_edge;
+  }
+  return cohesion_force > weight ? Hold::holds : Hold::separates;
+}
+
+// Hanging body at rest: F_c - m g - F_elastic = 0
+double settled_elastic_force(double cohesion_force, double mass, double gravity) {
+  return cohesion_force - mass * gravity;
+}
+
+// F_elastic - F_c = -m g
+double settled_net_force(double mass, double gravity) { return -mass * gravity; }
+
+// P-eq pile_damping: xi = g_n / sqrt(4 M k_n)
+double hooke_damping_ratio(double normal_damping, double effective_mass, double normal_stiffness) {
+  return normal_damping / std::sqrt(4.0 * effective_mass * normal_stiffness);
+}
+
+// P-eq pile_tc: t_c = pi sqrt(M / (k_n (1 - xi^2)))
+double hooke_contact_time(double effective_mass, double normal_stiffness, double normal_damping) {
+  const double xi = hooke_damping_ratio(normal_damping, effective_mass, normal_stiffness);
+  const double undamped_fraction = 1.0 - xi * xi;
+  if (undamped_fraction <= 0.0) return infinity;
+  return pi * std::sqrt(effective_mass / (normal_stiffness * undamped_fraction));
+}
+
+}  // namespace demcheck::analytic

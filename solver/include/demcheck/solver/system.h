@@ -1,0 +1,148 @@
+// Bodies, contacts and the time step. The solver's whole state; it knows nothing of scenario files.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <compare>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "demcheck/solver/geometry.h"
+#include "demcheck/solver/material.h"
+#include "demcheck/solver/models.h"
+
+namespace demcheck::solver {
+
+struct Body {
+  std::string name;
+  Shape shape = Shape::sphere;
+  Motion motion = Motion::free;
+  Material material;
+  double radius = 0.0;             // sphere [m]
+  double mass = 0.0;               // sphere, box [kg]
+  Vec3 half_extents = Vec3::Zero();  // box [m]
+  double corner_radius = 0.1;      // box: curvature radius of each corner contact [m]
+  Vec3 position = Vec3::Zero();    // centre; for a plate a point on it
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  Vec3 velocity = Vec3::Zero();
+  Vec3 angular_velocity = Vec3::Zero();
+  Vec3 plate_normal = Vec3::UnitZ();  // plate: unit outward normal
+};
+
+struct Settings {
+  NormalModel model = NormalModel::hooke;
+  TangentialMode tangential = TangentialMode::multistep;
+  CoulombReset coulomb_reset = CoulombReset::spring;
+  bool no_tension = false;
+  double characteristic_velocity = 1.0;  // v_c [m/s]
+  double dt = 1e-5;                      // [s]
+  Vec3 gravity = Vec3::Zero();
+  double gravity_start = 0.0;            // [s]
+};
+
+// A contact point: body pair (i < j unless j is a plate, which is always j) and point index.
+struct ContactKey {
+  int body_i = 0;
+  int body_j = 0;
+  int point = 0;
+  auto operator<=>(const ContactKey&) const = default;
+};
+
+// Per-contact history, apart from the pair's parameters.
+struct ContactState {
+  Vec3 tangential_displacement = Vec3::Zero();  // delta_t
+  double impact_speed = 0.0;                    // v_o, approach speed when the contact began
+};
+
+// What one contact point did in the last force evaluation.
+struct ContactRecord {
+  ContactKey key;
+  Vec3 normal = Vec3::Zero();
+  double overlap = 0.0;
+  Vec3 normal_force = Vec3::Zero();      // on j, including cohesion
+  Vec3 cohesion_force = Vec3::Zero();    // on j
+  Vec3 tangential_force = Vec3::Zero();  // on j
+  Vec3 rolling_torque = Vec3::Zero();    // on i
+  Vec3 spinning_torque = Vec3::Zero();   // on i
+  bool sliding = false;
+};
+
+struct BodyLoad {
+  Vec3 force = Vec3::Zero();
+  Vec3 torque = Vec3::Zero();
+};
+
+// The fixed data of one body pair: mixed coefficients and the built contact law.
+struct PairLaw {
+  bool can_touch = false;
+  PairCoefficients coefficients;
+  PairProperties properties;
+  ContactLaw law;
+};
+
+class System {
+ public:
+  // Throws std::invalid_argument for a body pairing the solver does not support (box-sphere).
+  System(std::vector<Body> bodies, Settings settings);
+
+  // One step of dt: forces at the current state, then semi-implicit Euler (see system.cpp).
+  void step() {
+    compute_forces();
+    integrate();
+  }
+  // The two stages of a step, separately, so that a caller can record the state together with the
+  // forces evaluated on it.
+  void compute_forces();
+  void integrate();
+
+  // Gives a body a new velocity and angular velocity (a launch after settling).
+  void launch(int body, const Vec3& velocity, const Vec3& angular_velocity) {
+    bodies_[body].velocity = velocity;
+    bodies_[body].angular_velocity = angular_velocity;
+  }
+
+  double time() const { return time_; }
+  const Settings& settings() const { return settings_; }
+  const std::vector<Body>& bodies() const { return bodies_; }
+  const std::vector<BodyLoad>& loads() const { return loads_; }
+  const std::vector<ContactRecord>& contacts() const { return contacts_; }
+  const PairLaw& pair_law(int i, int j) const { return pair_laws_[pair_index(i, j)]; }
+
+  // The shortest contact duration of any body pair (SPEC 6): Hooke t_c = pi sqrt(M/(k_n(1 - xi^2))),
+  // Hertz and Flores the elastic Hertz time 2.87 (M^2/(R E*^2 v_c))^(1/5) at v_c.
+  double shortest_contact_time() const;
+
+ private:
+  std::size_t pair_index(int i, int j) const { return static_cast<std::size_t>(i) * bodies_.size() + j; }
+  void add_contact(const ContactKey& key, const ContactGeometry& geometry, const PairLaw& pair,
+                   std::map<ContactKey, ContactState>& next_states);
+  double inverse_inertia_scalar(int body) const;
+  Vec3 predicted_angular_velocity(int body) const;
+  void add_resistance();
+
+  // A sphere contact waiting for its rolling and spinning torques.
+  struct ResistedContact {
+    std::size_t record;            // index into contacts_
+    ContactGeometry geometry;
+    double normal_force;           // F_n without cohesion (P-eq chono_fn)
+  };
+
+  std::vector<Body> bodies_;
+  Settings settings_;
+  std::vector<PairLaw> pair_laws_;  // n x n, symmetric use through (i, j) of a ContactKey
+  std::map<ContactKey, ContactState> states_;
+  std::vector<ContactRecord> contacts_;
+  std::vector<ResistedContact> resisted_;
+  std::vector<BodyLoad> loads_;
+  long steps_ = 0;
+  double time_ = 0.0;
+};
+
+// Moment of inertia about the centre, principal axes in the body frame: sphere 2/5 m r^2 (solid),
+// box m (b^2 + c^2)/3 with half extents (a, b, c). Plates and fixed bodies are never integrated.
+Vec3 principal_inertia(const Body& body);
+
+// The box's corner k (0..7) in world coordinates.
+Vec3 box_corner(const Body& box, int k);
+
+}  // namespace demcheck::solver

@@ -1,0 +1,244 @@
+#include "demcheck/solver/system.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "demcheck/solver/cohesion.h"
+#include "demcheck/solver/geometry.h"
+#include "demcheck/solver/rolling.h"
+#include "demcheck/solver/spinning.h"
+#include "demcheck/solver/tangential.h"
+
+namespace demcheck::solver {
+
+namespace {
+
+constexpr int kBoxCorners = 8;
+constexpr double kHertzContactTimeCoefficient = 2.87;  // t_c = 2.87 (M^2/(R E*^2 v))^(1/5)
+constexpr double kPi = 3.14159265358979323846;
+
+bool moves_freely(const Body& b) { return b.motion == Motion::free && b.shape != Shape::plate; }
+
+// A fixed, prescribed or plate body does not respond to forces: infinite mass in M.
+double response_mass(const Body& b) { return moves_freely(b) ? b.mass : kInfinity; }
+
+double contact_radius_of(const Body& b) {
+  switch (b.shape) {
+    case Shape::sphere: return b.radius;
+    case Shape::box: return b.corner_radius;
+    case Shape::plate: return kInfinity;
+  }
+  return kInfinity;
+}
+
+BodyKinematics kinematics(const Body& b) { return {b.position, b.velocity, b.angular_velocity}; }
+
+}  // namespace
+
+Vec3 principal_inertia(const Body& body) {
+  if (body.shape == Shape::sphere) {
+    const double inertia = 0.4 * body.mass * body.radius * body.radius;  // 2/5 m r^2
+    return Vec3::Constant(inertia);
+  }
+  const Vec3 h2 = body.half_extents.cwiseProduct(body.half_extents);
+  return body.mass / 3.0 * Vec3(h2.y() + h2.z(), h2.x() + h2.z(), h2.x() + h2.y());
+}
+
+Vec3 box_corner(const Body& box, int k) {
+  const Vec3 sign((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
+  return box.position + box.orientation * box.half_extents.cwiseProduct(sign);
+}
+
+System::System(std::vector<Body> bodies, Settings settings)
+    : bodies_(std::move(bodies)), settings_(settings) {
+  const std::size_t n = bodies_.size();
+  pair_laws_.resize(n * n);
+  loads_.resize(n);
+  for (std::size_t a = 0; a < n; ++a) {
+    if (bodies_[a].shape == Shape::plate) bodies_[a].plate_normal.normalize();
+    for (std::size_t b = 0; b < n; ++b) {
+      if (a == b) continue;
+      const Body& i = bodies_[a];
+      const Body& j = bodies_[b];
+      PairLaw& pair = pair_laws_[a * n + b];
+      const bool plate_pair = j.shape == Shape::plate && i.shape != Shape::plate;
+      const bool sphere_pair = i.shape == Shape::sphere && j.shape == Shape::sphere;
+      if ((i.shape == Shape::box && j.shape == Shape::sphere) || (i.shape == Shape::box && j.shape == Shape::box))
+        throw std::invalid_argument("solver: box '" + i.name + "' can only touch plates, not '" + j.name + "'");
+      pair.can_touch = plate_pair || sphere_pair;
+      if (!pair.can_touch) continue;
+      pair.coefficients = mix(i.material, j.material);
+      pair.properties.young_eff = effective_young(i.material, j.material);
+      pair.properties.shear_eff = effective_shear(i.material, j.material);
+      pair.properties.radius_eff = effective_radius(contact_radius_of(i), contact_radius_of(j));
+      pair.properties.mass_eff = effective_mass(response_mass(i), response_mass(j));
+      if (!std::isfinite(pair.properties.mass_eff)) pair.properties.mass_eff = i.mass;  // two immovable bodies
+      pair.properties.restitution = pair.coefficients.restitution;
+      pair.properties.characteristic_velocity = settings_.characteristic_velocity;
+      pair.law = build_contact_law(settings_.model, pair.properties);
+    }
+  }
+}
+
+double System::inverse_inertia_scalar(int body) const {
+  const Body& b = bodies_[body];
+  if (!moves_freely(b)) return 0.0;
+  return 1.0 / principal_inertia(b).minCoeff();
+}
+
+// The fixed pipeline of one contact point: normal -> cohesion -> Coulomb limit -> tangential, then
+// the loads on both bodies. Rolling and spinning come after every contact force (add_resistance).
+void System::add_contact(const ContactKey& key, const ContactGeometry& g, const PairLaw& pair,
+                         std::map<ContactKey, ContactState>& next_states) {
+  auto found = states_.find(key);
+  ContactState state = found != states_.end() ? found->second : ContactState{};
+  if (found == states_.end()) {
+    // Flores needs v_o > 0; a contact that starts at rest (tests 2, 5-7) takes v_o = v_c, as
+    // Chrono does (SPEC 9). Impacts faster than v_c keep their own speed.
+    state.impact_speed = std::max(-g.normal_speed, settings_.characteristic_velocity);
+  }
+  const NormalForce normal = normal_force(pair.law.normal, g.overlap, g.normal_speed, state.impact_speed,
+                                          settings_.no_tension);
+  const double cohesion = cohesion_force(pair.coefficients.cohesion, pair.properties.radius_eff);
+  // Coulomb limit |F_t| <= mu_s |F_n + F_c| with F_c = -C n (P-eq chono_ftmax).
+  const double coulomb_limit = pair.coefficients.friction * std::abs(normal.total() - cohesion);
+  const TangentialForce tangential = tangential_force(pair.law.tangential, g, state.tangential_displacement,
+                                                      coulomb_limit, settings_.dt, settings_.tangential,
+                                                      settings_.coulomb_reset);
+  state.tangential_displacement = tangential.displacement;
+
+  const Vec3 normal_force_on_j = (normal.total() - cohesion) * g.normal;
+  const Vec3 force_on_j = normal_force_on_j + tangential.force;
+  loads_[key.body_j].force += force_on_j;
+  loads_[key.body_i].force -= force_on_j;
+  loads_[key.body_i].torque += g.arm_i.cross(-force_on_j);
+  loads_[key.body_j].torque += g.arm_j.cross(force_on_j);
+
+  ContactRecord record;
+  record.key = key;
+  record.normal = g.normal;
+  record.overlap = g.overlap;
+  record.normal_force = normal_force_on_j;
+  record.cohesion_force = -cohesion * g.normal;
+  record.tangential_force = tangential.force;
+  record.sliding = tangential.sliding;
+  contacts_.push_back(record);
+  if (bodies_[key.body_i].shape == Shape::sphere) resisted_.push_back({contacts_.size() - 1, g, normal.total()});
+  next_states.emplace(key, state);
+}
+
+Vec3 System::predicted_angular_velocity(int body) const {
+  const Body& b = bodies_[body];
+  if (!moves_freely(b)) return b.angular_velocity;
+  return b.angular_velocity + settings_.dt * inverse_inertia_scalar(body) * loads_[body].torque;
+}
+
+// Rolling and spinning resistance of the sphere contacts, each against the angular velocities the
+// bodies would reach under every load applied so far (the no-reversal guard of rolling.h).
+void System::add_resistance() {
+  for (const ResistedContact& r : resisted_) {
+    ContactRecord& record = contacts_[r.record];
+    const int i = record.key.body_i, j = record.key.body_j;
+    const PairLaw& pair = pair_laws_[pair_index(i, j)];
+    const InverseInertia inverse{inverse_inertia_scalar(i), inverse_inertia_scalar(j)};
+    const TorquePair rolling = rolling_torque(r.geometry, predicted_angular_velocity(i), predicted_angular_velocity(j),
+                                              pair.coefficients.rolling_friction, r.normal_force, inverse, settings_.dt);
+    loads_[i].torque += rolling.on_i;
+    loads_[j].torque += rolling.on_j;
+    const TorquePair spinning =
+        spinning_torque(r.geometry, predicted_angular_velocity(i), predicted_angular_velocity(j),
+                        pair.coefficients.spinning_friction, r.normal_force, inverse, settings_.dt);
+    loads_[i].torque += spinning.on_i;
+    loads_[j].torque += spinning.on_j;
+    record.rolling_torque = rolling.on_i;
+    record.spinning_torque = spinning.on_i;
+  }
+}
+
+void System::compute_forces() {
+  for (BodyLoad& load : loads_) load = BodyLoad{};
+  contacts_.clear();
+  resisted_.clear();
+  const bool gravity_on = time_ >= settings_.gravity_start;
+  for (std::size_t k = 0; k < bodies_.size(); ++k)
+    if (gravity_on && moves_freely(bodies_[k])) loads_[k].force += bodies_[k].mass * settings_.gravity;
+
+  // Contacts that do not appear this step lose their history (SPEC 3).
+  std::map<ContactKey, ContactState> next_states;
+  const int n = static_cast<int>(bodies_.size());
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) {
+      const PairLaw& pair = pair_laws_[pair_index(a, b)];
+      if (!pair.can_touch) continue;
+      const Body& i = bodies_[a];
+      const Body& j = bodies_[b];
+      if (j.shape == Shape::plate) {
+        if (i.shape == Shape::sphere) {
+          const ContactGeometry g = sphere_plate(kinematics(i), i.radius, kinematics(j), j.plate_normal);
+          if (g.overlap > 0.0) add_contact({a, b, 0}, g, pair, next_states);
+        } else {
+          for (int corner = 0; corner < kBoxCorners; ++corner) {
+            const ContactGeometry g =
+                corner_plate(kinematics(i), box_corner(i, corner), i.corner_radius, kinematics(j), j.plate_normal);
+            if (g.overlap > 0.0) add_contact({a, b, corner}, g, pair, next_states);
+          }
+        }
+      } else if (a < b) {  // sphere-sphere, each pair once
+        const ContactGeometry g = sphere_sphere(kinematics(i), i.radius, kinematics(j), j.radius);
+        if (g.overlap > 0.0) add_contact({a, b, 0}, g, pair, next_states);
+      }
+    }
+  }
+  states_ = std::move(next_states);
+  add_resistance();
+}
+
+// Semi-implicit (symplectic) Euler, as Chrono's SMC integrator: v += dt F/m, then x += dt v.
+// It is first order for dissipative forces and conserves a shadow energy for the elastic part, so
+// the rebound speed of an elastic contact is accurate to O(dt^2); the dt sweep tests measure the order.
+void System::integrate() {
+  const double dt = settings_.dt;
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    Body& b = bodies_[k];
+    if (b.shape == Shape::plate || b.motion == Motion::fixed) continue;
+    if (b.motion == Motion::free) {
+      b.velocity += dt * loads_[k].force / b.mass;
+      // Euler's equations in the world frame: I dw/dt = T - w x (I w).
+      const Mat3 rotation = b.orientation.toRotationMatrix();
+      const Mat3 inertia = rotation * principal_inertia(b).asDiagonal() * rotation.transpose();
+      const Vec3 gyroscopic = b.angular_velocity.cross(inertia * b.angular_velocity);
+      b.angular_velocity += dt * inertia.ldlt().solve(loads_[k].torque - gyroscopic);
+    }
+    b.position += dt * b.velocity;
+    const double angle = b.angular_velocity.norm() * dt;
+    if (angle > 0.0) {
+      const Eigen::Quaterniond turn(Eigen::AngleAxisd(angle, b.angular_velocity.normalized()));
+      b.orientation = (turn * b.orientation).normalized();
+    }
+  }
+  ++steps_;
+  time_ = static_cast<double>(steps_) * dt;  // counted, not accumulated: no drift in t
+}
+
+double System::shortest_contact_time() const {
+  double shortest = kInfinity;
+  for (const PairLaw& pair : pair_laws_) {
+    if (!pair.can_touch) continue;
+    const PairProperties& p = pair.properties;
+    double contact_time;
+    if (settings_.model == NormalModel::hooke) {
+      const double k = pair.law.normal.stiffness;
+      const double xi = pair.law.normal.damping / std::sqrt(4.0 * p.mass_eff * k);
+      contact_time = xi < 1.0 ? kPi * std::sqrt(p.mass_eff / (k * (1.0 - xi * xi))) : kInfinity;
+    } else {
+      contact_time = kHertzContactTimeCoefficient *
+                     std::pow(p.mass_eff * p.mass_eff /
+                                  (p.radius_eff * p.young_eff * p.young_eff * p.characteristic_velocity),
+                              0.2);
+    }
+    shortest = std::min(shortest, contact_time);
+  }
+  return shortest;
+}
+
+}  // namespace demcheck::solver

@@ -1,0 +1,383 @@
+// The closed forms of references/analytic against values computed by hand (arithmetic in the
+// comments) and against the numbers SPEC section 7 and the paper print.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "demcheck/analytic/closed_forms.h"
+#include "demcheck/analytic/predict.h"
+
+namespace demcheck::analytic {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr double deg = pi / 180.0;
+// Relative tolerance on values hand-computed to 8+ digits.
+constexpr double hand_rel = 1e-7;
+
+void expect_rel(double actual, double expected, double rel) {
+  EXPECT_NEAR(actual, expected, rel * std::abs(expected)) << "expected " << expected;
+}
+
+// A number SPEC or the paper prints rounded: the closed form must round to it, i.e. lie within half
+// a unit of its last printed digit (`unit`). A flat 1e-4 relative would reject correct values:
+// 0.185340 prints as 0.1853, 2.1e-4 relative away.
+void expect_printed(double actual, double printed, double unit) {
+  EXPECT_NEAR(actual, printed, 0.5 * unit) << "printed " << printed;
+}
+
+// The paper's common material (Table tab:two_body_params): E = 0.5 MPa, nu = 0.3.
+constexpr double young = 0.5e6, poisson = 0.3;
+// E* = 0.5e6 / (2 (1 - 0.09)) = 0.5e6 / 1.82 = 274725.2747...
+constexpr double same_material_young = 274725.2747252747;
+
+TEST(EffectiveValues, RadiusAndMass) {
+  // R = (1/0.5 + 1/0.5)^-1 = 0.25; plate: (1/0.5 + 0)^-1 = 0.5
+  expect_rel(effective_radius(0.5, 0.5), 0.25, 1e-15);
+  expect_rel(effective_radius(0.5, infinity), 0.5, 1e-15);
+  // M = (1/1 + 1/3)^-1 = 0.75; fixed: m_i
+  expect_rel(effective_mass(1.0, 3.0), 0.75, 1e-15);
+  expect_rel(effective_mass(2.0, infinity), 2.0, 1e-15);
+}
+
+TEST(EffectiveValues, YoungAndShear) {
+  expect_rel(effective_young(young, poisson, young, poisson), same_material_young, 1e-12);
+  // Different materials: 1/E* = 0.91/1e6 + 0.75/2e6 = 9.1e-7 + 3.75e-7 = 1.285e-6 -> 778210.116...
+  expect_rel(effective_young(1e6, 0.3, 2e6, 0.5), 778210.1167315175, 1e-12);
+  // Corrected G* (SPEC 1): 1/G* = 2 * 2 (2 - 0.3)(1 + 0.3) / 0.5e6 = 2 * 2 * 2.21 / 0.5e6
+  //   = 8.84 / 0.5e6 = 1.768e-5 -> G* = 56561.0859...
+  expect_rel(effective_shear(young, poisson, young, poisson), 56561.08597285068, 1e-12);
+  // The printed typo 2(2+nu)(1-nu) would give 1/G* = 4 * 2.3 * 0.7 / 0.5e6 = 1.288e-5 -> 77640,
+  // 37% larger: make sure we are not using it.
+  EXPECT_LT(effective_shear(young, poisson, young, poisson), 60000.0);
+}
+
+TEST(NormalStiffness, HertzStaticOverlapOnPlate) {
+  // 1 kg sphere, r = 0.5, on a same-material plate: R = 0.5.
+  // k_n = 4/3 * 274725.2747 * sqrt(0.5) = 4/3 * 194259.6 = 259013.4730
+  const double k_n = hertz_stiffness(same_material_young, 0.5);
+  expect_rel(k_n, 259013.4729621053, hand_rel);
+  // d = (9.81 / 259013.47)^(2/3) = (3.78745e-5)^(2/3) = 1.127797e-3 (Chrono recorded 1.12780e-3)
+  const double overlap = hertz_static_overlap(9.81, k_n);
+  expect_rel(overlap, 1.127797432e-3, hand_rel);
+  expect_printed(overlap, 1.12780e-3, 1e-8);
+  expect_rel(flores_static_overlap(9.81, k_n), overlap, 1e-15);
+}
+
+TEST(NormalStiffness, HookeStaticOverlapOnPlate) {
+  // E* sqrt(R) = 274725.27 * 0.70710678 = 194259.6; 15 * 1 * 1^2 / (16 * 194259.6) = 4.826004e-6;
+  // (4.826004e-6)^(1/5) = 0.08644055; k_n = 16/15 * 194259.6 * 0.08644055 = 17911.414
+  const double k_n = hooke_stiffness(same_material_young, 0.5, 1.0, 1.0);
+  expect_rel(k_n, 17911.414062567, hand_rel);
+  // d = 9.81 / 17911.414 = 5.476955e-4
+  expect_rel(hooke_static_overlap(9.81, k_n), 5.476954508e-4, hand_rel);
+  expect_printed(hooke_static_overlap(9.81, k_n), 5.477e-4, 1e-7);
+}
+
+TEST(NormalStiffness, DispatchByModel) {
+  const PairStiffness plate{same_material_young, 0.5, 1.0, 1.0};
+  expect_rel(static_overlap(NormalModel::hertz, 9.81, plate), 1.127797432e-3, hand_rel);
+  expect_rel(static_overlap(NormalModel::flores, 9.81, plate), 1.127797432e-3, hand_rel);
+  expect_rel(static_overlap(NormalModel::hooke, 9.81, plate), 5.476954508e-4, hand_rel);
+}
+
+TEST(HertzImpact, MaxOverlapAndContactTime) {
+  // Two spheres r = 0.5, m = 1 at +-1 m/s: R = 0.25, M = 0.5, v = 2.
+  // E* sqrt(R) = 274725.27 * 0.5 = 137362.64; 15 * 0.5 * 4 / (16 * 137362.64) = 30 / 2197802.2
+  //   = 1.365e-5; (1.365e-5)^(2/5) = 0.011325387
+  expect_rel(hertz_max_overlap(0.5, 0.25, same_material_young, 2.0), 0.011325387243, hand_rel);
+  // M^2 / (R E*^2 v) = 0.25 / (0.25 * 7.5474e10 * 2) = 6.6248e-12; ^(1/5) = 5.81078e-3;
+  // * 2.87 = 0.016676943
+  expect_rel(hertz_contact_time(0.5, 0.25, same_material_young, 2.0), 0.016676943256, hand_rel);
+}
+
+TEST(ObliqueImpact, ThresholdSpinAndTangentialRestitution) {
+  // atan(3.5 * 0.3 * 2) = atan(2.1) = 64.5367 deg (SPEC: 64.54)
+  expect_printed(threshold_angle(0.3, 1.0) / deg, 64.54, 0.01);
+  expect_rel(threshold_angle(0.3, 1.0) / deg, 64.5366549381, hand_rel);
+  // 2.5 * 0.3 * 2 * 1 / 0.5 = 3 rad/s (SPEC)
+  expect_rel(spin_after(0.3, 1.0, 1.0, 0.5), 3.0, 1e-15);
+  expect_rel(spin_after(0.3, 1.0, -1.0, 0.5), 3.0, 1e-15);  // magnitude
+  // e_t(70 deg) = 1 - 0.6 / tan(70 deg) = 1 - 0.6 / 2.7474774 = 0.78161786
+  expect_rel(tangential_restitution(0.3, 1.0, 70.0 * deg), 0.78161785944, hand_rel);
+  // At the threshold: 1 - 0.6 / 2.1 = 0.714285... = 5/7, the rigid rolling value: continuous.
+  expect_rel(tangential_restitution(0.3, 1.0, threshold_angle(0.3, 1.0)), 5.0 / 7.0, 1e-12);
+  EXPECT_TRUE(std::isnan(tangential_restitution(0.3, 1.0, 60.0 * deg)));
+}
+
+TEST(Sliding, DistanceAndStopTime) {
+  // 25 / (2 * 0.5 * 9.81) = 25 / 9.81 = 2.548420 m (SPEC: 2.5484)
+  expect_printed(sliding_distance(5.0, 0.5, 9.81), 2.5484, 1e-4);
+  expect_rel(sliding_distance(5.0, 0.5, 9.81), 2.5484199796, hand_rel);
+  // 5 / (0.5 * 9.81) = 1.019368 s
+  expect_rel(sliding_stop_time(5.0, 0.5, 9.81), 1.0193679918, hand_rel);
+}
+
+TEST(Rolling, SpecNumbers) {
+  // I = 0.4 * 1 * 0.25 = 0.1; M_r = 0.2 * 0.5 * 9.81 = 0.981
+  const double inertia = solid_sphere_inertia(1.0, 0.5);
+  expect_rel(inertia, 0.1, 1e-15);
+  const RollingPrediction r = rolling(1.0, 0.3, 0.2, 0.5, 1.0, 9.81, inertia);
+  expect_rel(r.rolling_torque, 0.981, 1e-15);
+  // dv/dt = -2.943; dw/dt = (1.4715 - 0.981) / 0.1 = 4.905; t1 = 1 / (2.943 + 4.905 * 0.5)
+  //   = 1 / 5.3955 = 0.1853396 s; v1 = 1 - 2.943 * 0.1853396 = 0.4545454 m/s (= 5/11)
+  expect_printed(r.slip_end_time, 0.1853, 1e-4);
+  expect_rel(r.slip_end_time, 0.18533963488, hand_rel);
+  expect_printed(r.slip_end_speed, 0.4545, 1e-4);
+  expect_rel(r.slip_end_speed, 5.0 / 11.0, 1e-12);
+  // a = 0.981 / (0.5 * (1 + 0.1 / 0.25)) = 0.981 / 0.7 = 1.4014286; t = 0.1853396 + 0.4545455 /
+  //   1.4014286 = 0.1853396 + 0.3243443 = 0.5096840 s (SPEC: 0.5097)
+  expect_printed(r.stop_time, 0.5097, 1e-4);
+  expect_rel(r.stop_time, 0.50968399592, hand_rel);
+  // x = 0.1853396 - 0.5 * 2.943 * 0.1853396^2 + 0.4545455^2 / (2 * 1.4014286)
+  //   = 0.1853396 - 0.0505476 + 0.0737151 = 0.2085071 m
+  expect_rel(r.stop_distance, 0.20850708924, hand_rel);
+}
+
+TEST(Rolling, TorqueTooLargeToSpinUp) {
+  // mu_r = 0.4 > mu = 0.3: M_r = 0.4 * 0.5 * 9.81 > mu m g r; slides to rest: 1 / 2.943 s.
+  const RollingPrediction r = rolling(1.0, 0.3, 0.4, 0.5, 1.0, 9.81, 0.1);
+  expect_rel(r.stop_time, 1.0 / 2.943, 1e-12);
+  expect_rel(r.stop_distance, 1.0 / (2.0 * 2.943), 1e-12);
+  EXPECT_EQ(r.slip_end_speed, 0.0);
+}
+
+TEST(Spinning, HertzContactRadiusAndStopTime) {
+  // r_c = sqrt(2 * 0.5 * 1.1277974e-3 - (1.1277974e-3)^2) = sqrt(1.1277974e-3 - 1.27193e-6)
+  //   = sqrt(1.1265255e-3) = 0.0335638 m (SPEC 5)
+  const double r_c = flat_contact_radius(0.5, 1.127797432e-3);
+  expect_printed(r_c, 0.03356, 1e-5);
+  expect_rel(r_c, 0.033563752849, hand_rel);
+  // M_t = 0.2 * 0.0335638 * 9.81 = 0.0658521 N m; t = 0.1 * 1 / 0.0658521 = 1.518555 s
+  const double torque = spinning_torque(0.2, r_c, 9.81);
+  expect_rel(torque, 0.06585208309, hand_rel);
+  expect_printed(spin_stop_time(0.1, 1.0, torque), 1.519, 1e-3);
+  expect_rel(spin_stop_time(0.1, 1.0, torque), 1.51855484759, hand_rel);
+}
+
+TEST(Cohesion, ForcesAndHold) {
+  // DMT: 4 * sqrt(0.25) = 2 N; Perko: 4.3e-20 * 0.64 / (48 * 2.25e-20) * 0.25
+  //   = 2.752e-20 / 1.08e-18 * 0.25 = 0.0254815 * 0.25 = 6.37037e-3 N
+  expect_rel(dmt_cohesion_force(4.0, 0.25), 2.0, 1e-15);
+  expect_rel(perko_cohesion_force(4.3e-20, 0.8, 1.5e-10, 0.25), 6.3703703704e-3, 1e-9);
+  Cohesion constant;
+  constant.model = CohesionModel::constant;
+  constant.constant_force = 10.0;
+  EXPECT_EQ(cohesion_force(constant, 0.25), 10.0);
+  EXPECT_EQ(cohesion_force(Cohesion{}, 0.25), 0.0);
+  // SPEC 7 test 2: F_c = 10 N, m = 1 kg
+  EXPECT_EQ(cohesion_holds(10.0, 1.0, 8.0), Hold::holds);
+  EXPECT_EQ(cohesion_holds(10.0, 1.0, 10.0), Hold::knife_edge);
+  EXPECT_EQ(cohesion_holds(10.0, 1.0, 10.1), Hold::separates);
+  EXPECT_EQ(cohesion_holds(10.0, 1.0, 12.0), Hold::separates);
+  // 10 - 1 * 8 = 2 N elastic; net -8 N
+  EXPECT_DOUBLE_EQ(settled_elastic_force(10.0, 1.0, 8.0), 2.0);
+  EXPECT_DOUBLE_EQ(settled_net_force(1.0, 8.0), -8.0);
+}
+
+TEST(TimeStep, HookeContactTime) {
+  // e = 0.3 on the plate: k_n = 17911.414; (pi / ln 0.3)^2 = (3.14159 / -1.2039728)^2 = 6.80866;
+  // g_n = sqrt(4 * 17911.414 / 7.80866) = sqrt(9175.1) = 95.78657; xi = 95.78657 / sqrt(71645.66)
+  //   = 95.78657 / 267.6671 = 0.3578571; t_c = pi sqrt(1 / (17911.414 * (1 - 0.128062)))
+  //   = pi * 0.00800179 = 0.0251387 s
+  const double k_n = 17911.414062567103;
+  const double g_n = hooke_damping(1.0, k_n, 0.3);
+  expect_rel(g_n, 95.78656685, hand_rel);
+  expect_rel(hooke_damping_ratio(g_n, 1.0, k_n), 0.3578571305, hand_rel);
+  expect_rel(hooke_contact_time(1.0, k_n, g_n), 0.02513865658, hand_rel);
+  // e = 1: no damping, t_c = pi sqrt(1 / 17911.414) = pi * 0.00747195 = 0.0234739 s
+  EXPECT_EQ(hooke_damping(1.0, k_n, 1.0), 0.0);
+  expect_rel(hooke_contact_time(1.0, k_n, 0.0), pi / std::sqrt(k_n), 1e-15);
+  // e = 0: ln(eps) = ln(2.22e-16) = -36.0437: xi = 1 / sqrt(1 + (pi / 36.0437)^2)
+  //   = 1 / sqrt(1.0075969) = 0.9962230: finite
+  const double g_zero = hooke_damping(1.0, k_n, 0.0);
+  EXPECT_TRUE(std::isfinite(hooke_contact_time(1.0, k_n, g_zero)));
+  expect_rel(hooke_damping_ratio(g_zero, 1.0, k_n), 0.9962230067, hand_rel);
+}
+
+// ---- predict() on hand-built cases ----------------------------------------------------------
+
+Material paper_material(double restitution, double friction) {
+  Material m;
+  m.name = "paper";
+  m.young = young;
+  m.poisson = poisson;
+  m.restitution = restitution;
+  m.friction = friction;
+  return m;
+}
+
+BodySpec sphere(const std::string& name, Vec3 position, Vec3 velocity = Vec3::Zero()) {
+  BodySpec b;
+  b.name = name;
+  b.material = "paper";
+  b.radius = 0.5;
+  b.mass = 1.0;
+  b.position = position;
+  b.velocity = velocity;
+  return b;
+}
+
+BodySpec plate() {
+  BodySpec b;
+  b.name = "plate";
+  b.shape = Shape::plate;
+  b.motion = Motion::fixed;
+  b.material = "paper";
+  return b;
+}
+
+Case make_case(TestKind kind, NormalModel model, Material material, std::vector<BodySpec> bodies,
+               Vec3 gravity = Vec3::Zero()) {
+  Case c;
+  c.kind = kind;
+  c.model = model;
+  c.materials["paper"] = material;
+  c.bodies = std::move(bodies);
+  c.gravity = gravity;
+  return c;
+}
+
+const Vec3 down(0.0, 0.0, -9.81);
+
+TEST(Predict, NormalImpactHertzElastic) {
+  const Case c = make_case(TestKind::normal_impact, NormalModel::hertz, paper_material(1.0, 0.3),
+                           {sphere("a", Vec3(-0.6, 0, 0), Vec3(1, 0, 0)),
+                            sphere("b", Vec3(0.6, 0, 0), Vec3(-1, 0, 0))});
+  const auto p = predict(c);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p.at("e_out").value, 1.0);
+  // R = 0.25, M = 0.5, v = 2: the values of HertzImpact.MaxOverlapAndContactTime
+  expect_rel(p.at("max_overlap").value, 0.011325387243, hand_rel);
+  expect_rel(p.at("contact_time").value, 0.016676943256, hand_rel);
+}
+
+TEST(Predict, NormalImpactMixesRestitutionByMinimum) {
+  Case c = make_case(TestKind::normal_impact, NormalModel::hooke, paper_material(0.7, 0.3),
+                     {sphere("a", Vec3(-0.6, 0, 0), Vec3(1, 0, 0)),
+                      sphere("b", Vec3(0.6, 0, 0), Vec3(-1, 0, 0))});
+  c.materials["soft"] = paper_material(0.5, 0.3);
+  c.bodies[1].material = "soft";
+  const auto p = predict(c);
+  ASSERT_EQ(p.size(), 1u);  // no Hertz closed forms for hooke
+  EXPECT_EQ(p.at("e_out").value, 0.5);  // min(0.7, 0.5)
+  EXPECT_NE(p.at("e_out").note.find("two_body_cor_b"), std::string::npos);
+}
+
+TEST(Predict, ObliqueImpactAboveAndBelowThreshold) {
+  const double tan70 = 2.7474774194546216;  // tan(70 deg)
+  // v = (tan 70, 0, -1): v_n = 1, phi = 70 deg from the plate normal +z.
+  const Case above = make_case(TestKind::oblique_impact, NormalModel::hertz,
+                               paper_material(1.0, 0.3),
+                               {sphere("ball", Vec3(0, 0, 0.6), Vec3(tan70, 0, -1)), plate()});
+  const auto p = predict(above);
+  ASSERT_EQ(p.size(), 2u);
+  expect_rel(p.at("omega_out").value, 3.0, 1e-12);  // 5/2 * 0.3 * 2 * 1 / 0.5
+  expect_rel(p.at("e_t").value, 0.78161785944, hand_rel);
+  // phi = 30 deg < 64.54: no closed form for a compliant contact.
+  Case below = above;
+  below.bodies[0].velocity = Vec3(std::tan(30.0 * deg), 0, -1);
+  EXPECT_TRUE(predict(below).empty());
+  const auto sweep = predict_sweep({below, above});
+  ASSERT_EQ(sweep.size(), 1u);
+  expect_rel(sweep.at("threshold_angle_deg").value, 64.5366549381, hand_rel);
+  // Cases with different friction share no threshold.
+  Case other = above;
+  other.materials["paper"].friction = 0.5;
+  EXPECT_TRUE(predict_sweep({above, other}).empty());
+  EXPECT_TRUE(predict_sweep({}).empty());
+}
+
+TEST(Predict, Sliding) {
+  BodySpec box;
+  box.name = "box";
+  box.shape = Shape::box;
+  box.material = "paper";
+  box.mass = 1.0;
+  box.half_extents = Vec3(0.5, 0.5, 0.5);
+  box.velocity = Vec3(5, 0, 0);
+  const Case c = make_case(TestKind::sliding, NormalModel::hooke, paper_material(0.0, 0.5),
+                           {plate(), box}, down);
+  const auto p = predict(c);
+  expect_rel(p.at("distance").value, 2.5484199796, hand_rel);
+  expect_rel(p.at("stop_time").value, 1.0193679918, hand_rel);
+}
+
+TEST(Predict, Rolling) {
+  Material m = paper_material(0.0, 0.3);
+  m.rolling_friction = 0.2;
+  const Case c = make_case(TestKind::rolling, NormalModel::hertz, m,
+                           {sphere("ball", Vec3(0, 0, 0.5), Vec3(1, 0, 0)), plate()}, down);
+  const auto p = predict(c);
+  ASSERT_EQ(p.size(), 5u);
+  expect_rel(p.at("slip_end_time").value, 0.18533963488, hand_rel);
+  expect_rel(p.at("slip_end_speed").value, 5.0 / 11.0, 1e-12);
+  expect_rel(p.at("stop_time").value, 0.50968399592, hand_rel);
+  expect_rel(p.at("stop_distance").value, 0.20850708924, hand_rel);
+  expect_rel(p.at("rolling_torque_mean").value, 0.981, 1e-15);  // 0.2 * 0.5 * 1 * 9.81
+}
+
+TEST(Predict, SpinningHertzAndHooke) {
+  Material m = paper_material(0.0, 0.3);
+  m.spinning_friction = 0.2;
+  BodySpec ball = sphere("ball", Vec3(0, 0, 0.5));
+  ball.angular_velocity = Vec3(0, 0, 1);
+  Case c = make_case(TestKind::spinning, NormalModel::hertz, m, {ball, plate()}, down);
+  auto p = predict(c);
+  expect_rel(p.at("static_overlap").value, 1.127797432e-3, hand_rel);
+  expect_rel(p.at("spin_torque_mean").value, 0.06585208309, hand_rel);
+  expect_rel(p.at("spin_stop_time").value, 1.51855484759, hand_rel);
+  c.model = NormalModel::hooke;  // v_c = 1 m/s (Case default)
+  p = predict(c);
+  expect_rel(p.at("static_overlap").value, 5.476954508e-4, hand_rel);
+}
+
+TEST(Predict, StackOrdersByHeight) {
+  // Listed top first; the column is plate -> low -> high.
+  const Case c = make_case(TestKind::stack, NormalModel::hertz, paper_material(0.3, 0.3),
+                           {sphere("high", Vec3(0, 0, 1.5)), plate(), sphere("low", Vec3(0, 0, 0.5))},
+                           down);
+  const auto p = predict(c);
+  ASSERT_EQ(p.size(), 4u);
+  // plate-low: R = 0.5, load 2 * 9.81: (19.62 / 259013.47)^(2/3) = 1.7902668e-3
+  expect_rel(p.at("overlap_plate_low").value, 1.7902668305e-3, hand_rel);
+  // low-high: R = 0.25, k_n = 4/3 * 274725.27 * 0.5 = 183150.18; (9.81 / 183150.18)^(2/3)
+  //   = 1.4209357e-3
+  expect_rel(p.at("overlap_low_high").value, 1.4209357250e-3, hand_rel);
+  EXPECT_EQ(p.at("lateral_drift_max").value, 0.0);
+  EXPECT_EQ(p.at("spin_max").value, 0.0);
+}
+
+TEST(Predict, CohesionHoldsSeparatesKnifeEdge) {
+  Material m = paper_material(0.0, 0.3);
+  m.cohesion.model = CohesionModel::constant;
+  m.cohesion.constant_force = 10.0;
+  BodySpec upper = sphere("upper", Vec3(0, 0, 1.0));
+  upper.motion = Motion::fixed;
+  const BodySpec lower = sphere("lower", Vec3(0, 0, 0.0));
+  Case c = make_case(TestKind::cohesion, NormalModel::hertz, m, {upper, lower}, Vec3(0, 0, -8.0));
+  auto p = predict(c);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p.at("held").value, 1.0);
+  EXPECT_DOUBLE_EQ(p.at("settled_elastic_force").value, 2.0);  // 10 - 8
+  EXPECT_DOUBLE_EQ(p.at("settled_net_force").value, -8.0);
+  c.gravity = Vec3(0, 0, -10.0);
+  p = predict(c);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_TRUE(std::isnan(p.at("held").value));
+  EXPECT_NE(p.at("held").note.find("knife edge"), std::string::npos);
+  c.gravity = Vec3(0, 0, -12.0);
+  p = predict(c);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p.at("held").value, 0.0);
+}
+
+TEST(Predict, MissingPlateThrows) {
+  const Case c = make_case(TestKind::sliding, NormalModel::hooke, paper_material(0.0, 0.5),
+                           {sphere("ball", Vec3(0, 0, 0.5), Vec3(1, 0, 0))}, down);
+  EXPECT_THROW(predict(c), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace demcheck::analytic
