@@ -177,15 +177,19 @@ void stack(const Case& c, const Trajectory& t, Observables& o) {
 }
 
 // Test 2: held = the two bodies still overlap at the end; the settled forces are the last frame's
-// normal force on j along n, elastic part (without cohesion) and net (with it).
+// normal force on j along n, elastic part (without cohesion) and net (with it); min_overlap is the
+// smallest overlap after gravity is switched on (0 reached = the contact let go).
 void cohesion(const Case& c, const Trajectory& t, Observables& o) {
   const int hanging = obs::moving_body(c);
   const int other = hanging == 0 ? 1 : 0;
+  // The smallest overlap once gravity pulls: how close the contact came to letting go.
   double min_overlap = std::numeric_limits<double>::infinity();
   const ContactSample* last = nullptr;
-  for (const Frame& f : t.frames)
+  for (const Frame& f : t.frames) {
+    if (f.time < c.gravity_start) continue;
     for (const ContactSample& s : f.contacts)
       if (obs::joins(s, hanging, other)) min_overlap = std::min(min_overlap, s.overlap);
+  }
   for (const ContactSample& s : t.frames.back().contacts)
     if (obs::joins(s, hanging, other)) last = &s;
   o.values["held"] = last != nullptr ? 1.0 : 0.0;

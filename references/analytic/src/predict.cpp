@@ -161,7 +161,9 @@ Expectations predict_rolling(const Case& c) {
           {"slip_end_speed", {r.slip_end_speed, "v = w r; " + rigid}},
           {"stop_time", {r.stop_time, rigid}},
           {"stop_distance", {r.stop_distance, rigid}},
-          {"rolling_torque_mean", {r.rolling_torque, "M_r = mu_r r m g (SPEC 5, P-eq chrono_roll)"}}};
+          {"rolling_torque_mean", {r.rolling_torque, "M_r = mu_r r m g (SPEC 5, P-eq chrono_roll)"}},
+          // The model's torque is constant while the sphere rolls: zero relative spread.
+          {"rolling_torque_spread", {0.0, "constant M_r while rolling (paper sec:two_body_test_6)"}}};
 }
 
 Expectations predict_spinning(const Case& c) {
@@ -179,7 +181,9 @@ Expectations predict_spinning(const Case& c) {
   return {{"static_overlap", {overlap, "static overlap under m g, k_n of SPEC 2"}},
           {"spin_torque_mean",
            {torque, "mu_t r_c m g, r_c = sqrt(2 r d - d^2) (SPEC 5, P-eq chrono_spin)"}},
-          {"spin_stop_time", {spin_stop_time(inertia, spin, torque), "I w0 / (mu_t r_c m g) (SPEC 7 test 7)"}}};
+          {"spin_stop_time", {spin_stop_time(inertia, spin, torque), "I w0 / (mu_t r_c m g) (SPEC 7 test 7)"}},
+          // The model's torque is constant while the sphere spins: zero relative spread.
+          {"spin_torque_spread", {0.0, "constant M_t while spinning (paper sec:two_body_test_7)"}}};
 }
 
 Expectations predict_stack(const Case& c) {
