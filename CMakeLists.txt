@@ -16,6 +16,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)   # btScalar = double
 
 # solver/: the DEM solver library. Knows nothing of scenario files, references or reports.
 file(GLOB SOLVER_SOURCES CONFIGURE_DEPENDS solver/src/*.cpp)
@@ -23,21 +25,42 @@ add_library(demcheck_solver STATIC ${SOLVER_SOURCES})
 target_include_directories(demcheck_solver PUBLIC solver/include)
 target_link_libraries(demcheck_solver PUBLIC Eigen3::Eigen)
 
-# references/analytic/: the closed forms of SPEC section 7.
-file(GLOB ANALYTIC_SOURCES CONFIGURE_DEPENDS references/analytic/src/*.cpp)
-add_library(demcheck_analytic STATIC ${ANALYTIC_SOURCES})
-target_include_directories(demcheck_analytic PUBLIC references/analytic/include harness/include)
-target_link_libraries(demcheck_analytic PUBLIC Eigen3::Eigen demcheck_solver)
+# Value types shared by the harness and the reference codes (scenario value, trajectory, rows), and
+# the plumbing every code uses: atomic file writes, subprocesses with a timeout.
+file(GLOB COMMON_SOURCES CONFIGURE_DEPENDS harness/src/common/*.cpp)
+add_library(demcheck_common STATIC ${COMMON_SOURCES})
+target_include_directories(demcheck_common PUBLIC harness/include)
+target_link_libraries(demcheck_common PUBLIC demcheck_solver fmt::fmt nlohmann_json::nlohmann_json)
+
+# references/<code>/: one library per code; each knows its own code only.
+function(demcheck_reference name)
+  file(GLOB sources CONFIGURE_DEPENDS references/${name}/src/*.cpp)
+  if(sources)
+    add_library(demcheck_${name} STATIC ${sources})
+    target_include_directories(demcheck_${name} PUBLIC references/${name}/include)
+    target_link_libraries(demcheck_${name} PUBLIC demcheck_common ${ARGN})
+  else()  # a code whose adapter has no sources yet
+    add_library(demcheck_${name} INTERFACE)
+    target_include_directories(demcheck_${name} INTERFACE references/${name}/include)
+    target_link_libraries(demcheck_${name} INTERFACE demcheck_common ${ARGN})
+  endif()
+endfunction()
+demcheck_reference(analytic)
+demcheck_reference(lammps)
+demcheck_reference(yade)
+demcheck_reference(bullet PkgConfig::BULLET)
+demcheck_reference(chrono)
 
 # harness/: scenario parsing, runners, observables, comparison, divergence table.
 file(GLOB HARNESS_SOURCES CONFIGURE_DEPENDS harness/src/*.cpp)
 list(FILTER HARNESS_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(demcheck_harness STATIC ${HARNESS_SOURCES})
 target_include_directories(demcheck_harness PUBLIC harness/include)
-target_link_libraries(demcheck_harness PUBLIC demcheck_solver demcheck_analytic
-  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+target_link_libraries(demcheck_harness PUBLIC demcheck_common demcheck_analytic demcheck_lammps
+  demcheck_yade demcheck_bullet demcheck_chrono tomlplusplus::tomlplusplus Threads::Threads)
 target_compile_definitions(demcheck_harness PUBLIC
-  DEMCHECK_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/harness/scenarios")
+  DEMCHECK_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/harness/scenarios"
+  DEMCHECK_CHRONO_DATA="${CMAKE_CURRENT_SOURCE_DIR}/references/chrono/data")
 
 add_executable(demcheck harness/src/main.cpp)
 target_link_libraries(demcheck PRIVATE demcheck_harness CLI11::CLI11)

@@ -56,7 +56,7 @@ nlohmann::ordered_json ordered_row(const Row& row) {
       {"expected", number(row.expected)}, {"reference", row.reference},
       {"abs_err", number(row.abs_err)},   {"rel_err", number(row.rel_err)},
       {"tol", number(row.tol)},     {"tol_kind", row.tol_kind},     {"status", row.status},
-      {"note", row.note}};
+      {"note", row.note},           {"variant", row.variant}};
 }
 
 double number_from(const nlohmann::json& j, const char* key) {
@@ -170,6 +170,7 @@ Row row_from_json(const nlohmann::json& j) {
   row.tol_kind = string_from(j, "tol_kind");
   row.status = string_from(j, "status");
   row.note = string_from(j, "note");
+  row.variant = string_from(j, "variant");
   return row;
 }
 
@@ -203,7 +204,8 @@ void write_results_md(const std::vector<Row>& rows, const std::string& path,
        << "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const Row& r : rows) {
       if (r.test != t) continue;
-      md << "| " << cell(r.case_label) << " | " << cell(r.model) << " | " << cell(r.code) << " | "
+      md << "| " << cell(r.case_label) << " | " << cell(r.model) << " | "
+         << cell(r.variant.empty() ? r.code : r.code + " (" + r.variant + ")") << " | "
          << cell(r.metric) << " | " << cell(r.value) << " | " << cell(r.expected) << " | "
          << cell(r.abs_err) << " | " << cell(r.rel_err) << " | " << tol_cell(r) << " | "
          << cell(r.status) << " | " << cell(r.note) << " |\n";

@@ -310,7 +310,7 @@ TEST(Predict, Rolling) {
   const Case c = make_case(TestKind::rolling, NormalModel::hertz, m,
                            {sphere("ball", Vec3(0, 0, 0.5), Vec3(1, 0, 0)), plate()}, down);
   const auto p = predict(c);
-  ASSERT_EQ(p.size(), 5u);
+  ASSERT_EQ(p.size(), 6u);  // five closed forms and the zero torque spread
   expect_rel(p.at("slip_end_time").value, 0.18533963488, hand_rel);
   expect_rel(p.at("slip_end_speed").value, 5.0 / 11.0, 1e-12);
   expect_rel(p.at("stop_time").value, 0.50968399592, hand_rel);

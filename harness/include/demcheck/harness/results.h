@@ -20,8 +20,10 @@ struct Row {
   double rel_err = 0.0;    // NaN -> null
   double tol = 0.0;        // NaN -> null (not asserted)
   std::string tol_kind;    // "abs" | "rel" | "" (JSON key "tol_kind")
-  std::string status;      // "pass" | "fail" | "info" | "unavailable" | "failed"
+  std::string status;      // "pass" | "fail" | "info" | "expected_divergence" | "unavailable" | "failed"
   std::string note;        // why: the tolerance's reason, a warning, an explanation (JSON "note")
+  std::string variant;     // a labelled variant of the code, e.g. "naive" (LAMMPS defaults),
+                           // "mc/OneStep" (a recorded Chrono run); "" for the code's standard mapping
 };
 
 }  // namespace demcheck

@@ -20,7 +20,7 @@ namespace demcheck {
 void grade(Row& row);
 
 // One row as a JSON object with keys test, case, model, code, metric, value, expected, reference,
-// abs_err, rel_err, tol, tol_kind, status, note. Non-finite numbers are written as null.
+// abs_err, rel_err, tol, tol_kind, status, note, variant. Non-finite numbers are written as null.
 nlohmann::json to_json(const Row& row);
 // The inverse; null or a missing number reads as NaN, a missing string as "".
 Row row_from_json(const nlohmann::json& j);

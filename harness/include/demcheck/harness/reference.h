@@ -1,0 +1,31 @@
+// The seam every reference code plugs into. A reference turns a group of cases (one scenario, one
+// model: a whole sweep) into one RunOutput per case, running one process per group.
+// RunOutput::status is "ok", "unavailable" (the code cannot express the case, or its binary is
+// missing: `log` gives the reason) or "failed" (crash, non-zero exit, timeout, unparsable output:
+// `log` names the kept log and input files).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "demcheck/harness/case.h"
+#include "demcheck/harness/runner.h"
+
+namespace demcheck {
+
+struct ReferenceContext {
+  std::string work_dir;             // a folder of this group's own: inputs, logs and outputs stay here
+  double timeout_seconds = 300.0;   // per process
+};
+
+using GroupRunner = std::function<std::vector<RunOutput>(const std::vector<Case>& group, const ReferenceContext&)>;
+
+struct ReferenceCode {
+  std::string name;                 // results.json "code", e.g. "lammps", "lammps-naive", "yade", "bullet"
+  std::string description;          // one line for the report, e.g. "the rigid-body limit"
+  GroupRunner run_group;
+  std::function<std::string()> version;  // the version string of the program or library used
+};
+
+}  // namespace demcheck
