@@ -123,7 +123,7 @@ TEST(ResultsJson, KeyNamesExactly) {
   const nlohmann::json j = to_json(make_row("sliding", "v0=5", "distance", 1, 2, 3, "abs"));
   const std::vector<std::string> keys = {"test", "case", "model", "code", "metric",
                                          "value", "expected", "reference", "abs_err", "rel_err",
-                                         "tol", "tol_kind", "status", "note"};
+                                         "tol", "tol_kind", "status", "note", "variant"};
   EXPECT_EQ(j.size(), keys.size());
   for (const auto& k : keys) EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_EQ(j.at("case"), "v0=5");
@@ -152,7 +152,7 @@ TEST(ResultsJson, RoundTripWithNaNAsNull) {
   for (const auto& item : ordered[0].items()) order.push_back(item.key());
   EXPECT_EQ(order, (std::vector<std::string>{"test", "case", "model", "code", "metric", "value",
                                              "expected", "reference", "abs_err", "rel_err", "tol",
-                                             "tol_kind", "status", "note"}));
+                                             "tol_kind", "status", "note", "variant"}));
 
   const std::vector<Row> back = read_results_json(path);
   ASSERT_EQ(back.size(), 2u);
