@@ -1,0 +1,106 @@
+// Per-pair coefficients handed to Bullet, and why a case cannot be expressed.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "demcheck/bullet/bullet.h"
+
+namespace demcheck::bullet {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+bool is_plate(const BodySpec& b) { return b.shape == Shape::plate; }
+
+// The radius that sets a body's rolling lever arm: a sphere's radius, a box's corner radius.
+double lever_radius(const BodySpec& b) {
+  switch (b.shape) {
+    case Shape::sphere: return b.radius;
+    case Shape::box: return b.corner_radius;
+    case Shape::plate: return kInfinity;
+  }
+  return kInfinity;
+}
+
+// SPEC 1: E* = ((1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j)^-1.
+double effective_young(const Material& a, const Material& b) {
+  return 1.0 / ((1.0 - a.poisson * a.poisson) / a.young + (1.0 - b.poisson * b.poisson) / b.young);
+}
+
+}  // namespace
+
+double static_overlap_on_plate(const Case& c, int body, int plate) {
+  const BodySpec& sphere = c.bodies[static_cast<std::size_t>(body)];
+  const double young = effective_young(c.materials.at(sphere.material),
+                                       c.materials.at(c.bodies[static_cast<std::size_t>(plate)].material));
+  const double radius = sphere.radius;  // R = r_i against a plate (SPEC 1)
+  const double mass = sphere.mass;      // M = m_i against a plate
+  const double load = mass * c.gravity.norm();
+  if (c.model == NormalModel::hooke) {
+    // SPEC 2: k_n = 16/15 E* sqrt(R) (15 M v_c^2 / (16 E* sqrt(R)))^(1/5), d = F / k_n.
+    const double base = young * std::sqrt(radius);
+    const double v_c = c.characteristic_velocity;
+    const double k_n = 16.0 / 15.0 * base * std::pow(15.0 * mass * v_c * v_c / (16.0 * base), 0.2);
+    return load / k_n;
+  }
+  // SPEC 2: Hertz and Flores share k_n = 4/3 E* sqrt(R); static F = k_n d^(3/2).
+  const double k_n = 4.0 / 3.0 * young * std::sqrt(radius);
+  return std::pow(load / k_n, 2.0 / 3.0);
+}
+
+PairCoefficients pair_coefficients(const Case& c, int a, int b) {
+  const BodySpec& body_a = c.bodies[static_cast<std::size_t>(a)];
+  const BodySpec& body_b = c.bodies[static_cast<std::size_t>(b)];
+  const Material& ma = c.materials.at(body_a.material);
+  const Material& mb = c.materials.at(body_b.material);
+  PairCoefficients p;
+  // SPEC 1: a pair's friction, restitution (and rolling, spinning coefficients) are the minimum of
+  // the two materials' values (Chrono's rule).
+  p.restitution = std::min(ma.restitution, mb.restitution);
+  p.friction = std::min(ma.friction, mb.friction);
+  // SPEC 5: |M_r| = mu_r r_i |F_n|; Bullet applies one torque to both bodies, so the lever is the
+  // smaller radius (r_i for a plate contact and for equal spheres).
+  const double rolling = std::min(ma.rolling_friction, mb.rolling_friction);
+  const double lever = std::min(lever_radius(body_a), lever_radius(body_b));
+  p.rolling_length = rolling > 0.0 ? rolling * lever : 0.0;
+  // SPEC 5: |M_t| = mu_t r_c |F_n|. A rigid contact has no contact radius; against a plate, r_c is
+  // taken at the normal model's static overlap (the one the closed form of test 7 uses), so
+  // Bullet's torque matches mu_t r_c m g. Other pairs are refused (unavailable_reason).
+  const double spinning = std::min(ma.spinning_friction, mb.spinning_friction);
+  if (spinning > 0.0 && (is_plate(body_a) || is_plate(body_b))) {
+    const int body = is_plate(body_a) ? b : a;
+    const int plate = is_plate(body_a) ? a : b;
+    const double overlap = static_overlap_on_plate(c, body, plate);
+    const double radius = c.bodies[static_cast<std::size_t>(body)].radius;
+    p.spinning_length = spinning * std::sqrt(std::max(0.0, 2.0 * radius * overlap - overlap * overlap));
+  }
+  // Bullet adds its spinning row only when the combined rolling friction is > 0.
+  if (p.spinning_length > 0.0 && p.rolling_length == 0.0) p.rolling_length = kSpinEnablingRollingLength;
+  return p;
+}
+
+std::string unavailable_reason(const Case& c) {
+  for (const auto& [name, m] : c.materials)
+    if (m.cohesion.model != CohesionModel::none)
+      return "Bullet has no cohesion (material '" + name + "' has a cohesion law): a rigid contact cannot attract";
+  for (const BodySpec& b : c.bodies)
+    if (b.motion == Motion::prescribed)
+      return "prescribed motion (body '" + b.name + "') is not implemented in the Bullet adapter";
+  for (std::size_t a = 0; a < c.bodies.size(); ++a) {
+    for (std::size_t b = a + 1; b < c.bodies.size(); ++b) {
+      const Material& ma = c.materials.at(c.bodies[a].material);
+      const Material& mb = c.materials.at(c.bodies[b].material);
+      if (std::min(ma.spinning_friction, mb.spinning_friction) <= 0.0) continue;
+      const BodySpec* plate = is_plate(c.bodies[a]) ? &c.bodies[a] : is_plate(c.bodies[b]) ? &c.bodies[b] : nullptr;
+      const BodySpec& other = plate == &c.bodies[a] ? c.bodies[b] : c.bodies[a];
+      if (plate == nullptr || other.shape != Shape::sphere)
+        return "Bullet's spinning friction is a length (mu_t r_c); the adapter derives r_c only for a sphere on a plate";
+      if (c.gravity.norm() == 0.0)
+        return "Bullet's spinning friction is a length (mu_t r_c); without gravity there is no static overlap to take r_c from";
+    }
+  }
+  return "";
+}
+
+}  // namespace demcheck::bullet

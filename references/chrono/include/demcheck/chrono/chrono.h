@@ -1,0 +1,38 @@
+// Chrono's RECORDED output on the two-body tests (references/chrono/data, provenance in its README.md),
+// read as the reference column "chrono-recorded". Chrono has no Debian package, so nothing is run here:
+// each recorded row becomes one RecordedCase keyed like our own observables (observables.h), matched to
+// our scenario's Case, with Chrono's documented defects as notes and every recorded parameter that
+// differs from the Case listed. The column-by-column mapping is in data/MAPPING.md and
+// docs/references/chrono.md.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "demcheck/harness/case.h"
+
+namespace demcheck::chrono {
+
+// results.json "code" of these rows.
+inline constexpr const char* kCodeName = "chrono-recorded";
+
+struct RecordedCase {
+  std::string test;          // our scenario's Case::test, e.g. "normal_impact"
+  std::string case_label;    // our label for that case, e.g. "e=0.500", "phi=65.0", "g=9.9", "box v0=5"
+  std::string model;         // "hooke" | "hertz" | "flores"
+  std::string variant;       // "mc/OneStep", "seq/OneStep", "mc/MultiStep/plate 100 m", ...
+  std::map<std::string, double> values;        // our metric names -> recorded value (NaN: did not stop)
+  std::map<std::string, std::string> notes;    // metric -> explanation (a documented defect, a conversion)
+  std::vector<std::string> parameter_mismatches;  // where the recorded run differs from our Case
+  std::string source;        // "t3_mc.csv:12": the file and line the values came from
+};
+
+// Reads every *.csv in data_dir (in file-name order; rows in file order). `scenarios` are our loaded
+// scenario values: each row is matched to the Case of the same test, sweep value (or the test's single
+// case) and model, and the recorded run's parameters are compared with it. Rows without a matching
+// Case are returned too, labelled in the scenario's format, with a mismatch saying so.
+// Throws std::runtime_error "FILE:LINE: what" for a malformed file.
+std::vector<RecordedCase> load_recorded(const std::string& data_dir, const std::vector<Scenario>& scenarios);
+
+}  // namespace demcheck::chrono

@@ -1,0 +1,80 @@
+// LAMMPS (pair_style granular, fix wall/gran granular) as a reference code: one input deck per group
+// of cases, run by Debian's `lmp` ("29 Sep 2021 - Update 2"), dumps read back into Trajectories.
+// The mapping from our models onto LAMMPS's is in mapping.h (and docs/references/lammps.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "demcheck/harness/case.h"
+#include "demcheck/harness/reference.h"
+#include "demcheck/harness/trajectory.h"
+
+namespace demcheck::lammps {
+
+// workaround: explicit wall stiffnesses (E*, 8 G*), the Tsuji coefficient that honours e, twisting
+// sds with the static contact radius. naive: what a user trusting LAMMPS's defaults writes
+// (hertz/material on the wall, plain `tsuji` with e, `mindlin NULL`, `twisting marshall`).
+enum class Mapping { workaround, naive };
+
+const char* to_string(Mapping m);
+
+// The reference code; name "lammps" for both mappings. The binary is $DEMCHECK_LMP, else "lmp".
+ReferenceCode reference_code(Mapping mapping);
+
+// The program name used: $DEMCHECK_LMP if set and non-empty, else "lmp".
+std::string lmp_program();
+
+// Why LAMMPS cannot run this case ("" = it can): Flores, constant/Perko/our DMT cohesion, a box,
+// fixed or prescribed spheres, a plate not facing +z, one-step tangential history, rolling or
+// twisting resistance between two spheres (not extracted).
+std::string unavailable_reason(const Case& c);
+
+// Atom ids of the deck: case `case_index` (index in the runnable cases), body `body` (Case::bodies).
+struct AtomRef {
+  int id = 0;            // LAMMPS atom id, 1-based
+  int type = 0;          // LAMMPS atom type
+  std::size_t case_index = 0;
+  int body = 0;
+};
+
+// The atoms of a deck in id order (plates are walls, not atoms).
+std::vector<AtomRef> atom_layout(const std::vector<Case>& group);
+
+// Case k is shifted by (0, k * case_spacing, 0) so that cases never touch.
+double case_spacing(const std::vector<Case>& group);
+
+// The input deck for a group of runnable cases (same dt, duration, settle_time, gravity_start,
+// record_every). Writes atoms.dump (per atom) and, if any case has two spheres, pairs.dump.
+std::string make_deck(const std::vector<Case>& group, Mapping mapping);
+
+// One frame of `dump custom` with the columns the deck asks for.
+struct AtomRow {
+  int id = 0;
+  Vec3 position = Vec3::Zero(), velocity = Vec3::Zero(), angular_velocity = Vec3::Zero();
+  Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+  bool wall_contact = false;                 // f_wall[1] of the atom's wall fix
+  Vec3 wall_force = Vec3::Zero();            // force of the wall on the atom, f_wall[2..4]
+};
+// One row of the `dump local` of sphere pairs: atom ids, centre distance, force on atom_1.
+struct PairRow {
+  int atom_1 = 0, atom_2 = 0;
+  double distance = 0.0;
+  Vec3 force_on_1 = Vec3::Zero();
+};
+struct DumpFrame {
+  long step = 0;
+  std::vector<AtomRow> atoms;   // sorted by id
+  std::vector<PairRow> pairs;
+};
+
+// Parses atoms.dump text (throws std::runtime_error with the line number on malformed input).
+std::vector<DumpFrame> parse_atom_dump(const std::string& text);
+// Adds pairs.dump text to frames of the same steps (throws on a step missing from `frames`).
+void parse_pair_dump(const std::string& text, std::vector<DumpFrame>& frames);
+
+// The Trajectory of runnable case `case_index` of the group from the parsed dumps.
+Trajectory to_trajectory(const std::vector<Case>& group, std::size_t case_index,
+                         const std::vector<DumpFrame>& frames);
+
+}  // namespace demcheck::lammps

@@ -1,0 +1,147 @@
+// The demcheck command as a user runs it: exit codes, what is written, and determinism.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code;
+  std::string output;
+};
+
+// Runs the CLI with `args`, capturing stdout and stderr.
+Result demcheck(const std::string& args) {
+  const fs::path log = fs::temp_directory_path() / ("demcheck_cli_" + std::to_string(::getpid()) + ".log");
+  const std::string command = std::string(DEMCHECK_CLI) + " " + args + " > " + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  fs::remove(log);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("demcheck_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A short valid scenario: the Hertz e = 0.5 head-on impact.
+const char* kImpact = R"(
+[test]
+name = "normal_impact"
+
+[run]
+models = ["hertz"]
+dt = 2e-5
+duration = 0.04
+
+[materials.bead]
+young = 0.5e6
+poisson = 0.3
+restitution = 0.5
+
+[bodies.left]
+shape = "sphere"
+material = "bead"
+radius = 0.5
+mass = 1.0
+position = [0, 0, -0.5025]
+velocity = [0, 0, 1.0]
+
+[bodies.right]
+shape = "sphere"
+material = "bead"
+radius = 0.5
+mass = 1.0
+position = [0, 0, 0.5025]
+velocity = [0, 0, -1.0]
+)";
+
+TEST(Cli, MisspelledKeyExitsTwoNamingFileLineAndKeyAndWritesNothing) {
+  const fs::path dir = fresh_dir("misspelled");
+  std::string text = kImpact;
+  text.replace(text.find("radius = 0.5\nmass = 1.0\nposition = [0, 0, 0.5025]"), 6, "radus");
+  std::ofstream(dir / "bad.toml") << text;
+  const Result r = demcheck("run " + (dir / "bad.toml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  // The line of `radus` in the file above: line 26.
+  EXPECT_NE(r.output.find("bad.toml:26: bodies.right.radus: unknown key"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Cli, OutOfRangeRestitutionExitsTwo) {
+  const fs::path dir = fresh_dir("range");
+  std::string text = kImpact;
+  text.replace(text.find("restitution = 0.5"), 17, "restitution = 1.5");
+  std::ofstream(dir / "bad.toml") << text;
+  const Result r = demcheck("run " + (dir / "bad.toml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("materials.bead.restitution"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Cli, RunWritesTrajectoriesObservablesAndTable) {
+  const fs::path dir = fresh_dir("run");
+  std::ofstream(dir / "impact.toml") << kImpact;
+  const Result r = demcheck("run " + (dir / "impact.toml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"hertz_base/trajectory.csv", "hertz_base/contacts.csv", "hertz_base/observables.json",
+                        "results.json", "results.md"})
+    EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+  const std::string header = read(dir / "out" / "hertz_base/trajectory.csv").substr(0, 40);
+  EXPECT_EQ(header.rfind("t,body,x,y,z,vx,vy,vz,wx,wy,wz", 0), 0u) << header;
+}
+
+TEST(Cli, SameScenarioGivesBitIdenticalOutputWhateverTheThreadCount) {
+  const fs::path dir = fresh_dir("determinism");
+  std::ofstream(dir / "impact.toml") << kImpact;
+  ASSERT_EQ(demcheck("--threads 1 run " + (dir / "impact.toml").string() + " --out " + (dir / "a").string()).exit_code, 0);
+  ASSERT_EQ(demcheck("--threads 2 run " + (dir / "impact.toml").string() + " --out " + (dir / "b").string()).exit_code, 0);
+  for (const char* f : {"hertz_base/trajectory.csv", "hertz_base/contacts.csv", "results.json"})
+    EXPECT_EQ(read(dir / "a" / f), read(dir / "b" / f)) << f;
+}
+
+TEST(Cli, HelpOnEveryCommand) {
+  for (const char* command : {"--help", "run --help", "verify --help"}) {
+    const Result r = demcheck(command);
+    EXPECT_EQ(r.exit_code, 0) << command;
+    EXPECT_NE(r.output.find("Usage"), std::string::npos) << command << ": " << r.output;
+  }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, TimeStepAboveAFifteenthOfTheContactTimeIsAWarning) {
+  // Hertz, M = 0.5, R = 0.25, v_c = 1: t_c = 2.87 (0.25 / (0.25 * 274725^2 * 1))^(1/5) = 19.2 ms,
+  // so t_c / 15 = 1.28 ms; dt = 2 ms must be flagged (SPEC 6), and the run still completes.
+  const fs::path dir = fresh_dir("dt_warning");
+  std::string text = kImpact;
+  text.replace(text.find("dt = 2e-5"), 9, "dt = 2e-3");
+  std::ofstream(dir / "coarse.toml") << text;
+  const Result r = demcheck("run " + (dir / "coarse.toml").string() + " --out " + (dir / "out").string());
+  EXPECT_NE(r.output.find("warning:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("t_c/15"), std::string::npos) << r.output;
+  EXPECT_NE(read(dir / "out" / "results.md").find("## Warnings"), std::string::npos);
+}
+
+}  // namespace
