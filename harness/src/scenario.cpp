@@ -17,8 +17,9 @@ namespace {
 
 using namespace scenario_detail;
 
-constexpr std::array<std::string_view, 9> kTopLevelKeys{
-    "test", "run", "gravity", "materials", "bodies", "observe", "sweep", "tolerances", "notes"};
+constexpr std::array<std::string_view, 11> kTopLevelKeys{
+    "test",  "run",        "gravity",          "materials",            "bodies", "observe",
+    "sweep", "tolerances", "cross_tolerances", "expected_divergences", "notes"};
 
 toml::table parse_toml(std::string_view text, const Reader& reader) {
   try {
@@ -79,7 +80,9 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source_na
   scenario.test = test.name;
   scenario.kind = test.kind;
   scenario.description = test.description;
-  scenario.tolerances = read_tolerances(root, models);
+  scenario.tolerances = read_tolerances(root, models, "tolerances");
+  scenario.cross_tolerances = read_tolerances(root, models, "cross_tolerances");
+  scenario.expected_divergences = read_expected_divergences(root);
   scenario.notes = read_notes(root);
   // Model-major: all sweep values of the first model, then of the next.
   for (NormalModel model : models) {

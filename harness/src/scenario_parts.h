@@ -27,7 +27,10 @@ void read_gravity(const Section& root, Case& c);
 void read_observe(const Section& root, Case& c);
 
 // In file order. `models` are run.models: a tolerance may only name those.
-std::vector<Tolerance> read_tolerances(const Section& root, const std::vector<NormalModel>& models);
+// [tolerances.METRIC] or [cross_tolerances.METRIC] (same keys).
+std::vector<Tolerance> read_tolerances(const Section& root, const std::vector<NormalModel>& models,
+                                       std::string_view section);
+std::vector<ExpectedDivergence> read_expected_divergences(const Section& root);
 std::map<std::string, std::string> read_notes(const Section& root);
 
 // ---- scenario_bodies.cpp: [materials.*], [bodies.*] ----

@@ -38,6 +38,7 @@ constexpr std::array<std::string_view, 3> kGravityKeys{"magnitude", "direction",
 constexpr std::array<std::string_view, 5> kObserveKeys{
     "stop_speed", "stop_spin", "window_start", "roll_tolerance", "saturation_tolerance"};
 constexpr std::array<std::string_view, 4> kToleranceKeys{"kind", "value", "models", "why"};
+constexpr std::array<std::string_view, 5> kDivergenceKeys{"code", "variant", "metrics", "models", "reason"};
 constexpr std::array<std::string_view, 2> kToleranceKinds{"abs", "rel"};
 
 constexpr IntBound kRecordEvery{1, std::numeric_limits<int>::max()};
@@ -143,9 +144,10 @@ void read_observe(const Section& root, Case& c) {
       observe->number_or("saturation_tolerance", kPositive, p.saturation_tolerance);
 }
 
-std::vector<Tolerance> read_tolerances(const Section& root, const std::vector<NormalModel>& models) {
+std::vector<Tolerance> read_tolerances(const Section& root, const std::vector<NormalModel>& models,
+                                       std::string_view section) {
   std::vector<Tolerance> out;
-  const auto tolerances = root.section_if("tolerances");
+  const auto tolerances = root.section_if(section);
   if (!tolerances) return out;
   const std::vector<std::string_view> run_models = model_names(models);
   for (const auto& [metric, t] : tolerances->subsections()) {
@@ -177,6 +179,35 @@ std::vector<Tolerance> read_tolerances(const Section& root, const std::vector<No
     }
     tol.why = t.string("why");
     out.push_back(std::move(tol));
+  }
+  return out;
+}
+
+// Reads an optional array of strings (each non-empty); `what` describes the elements for errors.
+std::vector<std::string> read_string_list(const Section& s, std::string_view name, std::string_view what) {
+  std::vector<std::string> out;
+  const toml::node* list = s.find(name);
+  if (list == nullptr) return out;
+  const toml::array& array = s.reader().array(*list, s.key(name), fmt::format("a non-empty array of {}", what));
+  for (std::size_t k = 0; k < array.size(); ++k)
+    out.push_back(s.reader().string(array[k], fmt::format("{}[{}]", s.key(name), k)));
+  return out;
+}
+
+std::vector<ExpectedDivergence> read_expected_divergences(const Section& root) {
+  std::vector<ExpectedDivergence> out;
+  const auto divergences = root.section_if("expected_divergences");
+  if (!divergences) return out;
+  for (const auto& [name, d] : divergences->subsections()) {
+    d.allow_only(kDivergenceKeys);
+    ExpectedDivergence e;
+    e.name = name;
+    e.code = d.string("code");
+    e.variant = d.text_or("variant", "");
+    e.metrics = read_string_list(d, "metrics", "metric names");
+    e.models = read_string_list(d, "models", "model names");
+    e.reason = d.string("reason");
+    out.push_back(std::move(e));
   }
   return out;
 }

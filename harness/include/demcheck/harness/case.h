@@ -79,13 +79,26 @@ struct Case {
   ObserveParams observe;
 };
 
+// A known, explained difference of one code from the closed form or from another code: rows of that
+// code and metric that would fail are recorded as "expected_divergence" with `reason`.
+struct ExpectedDivergence {
+  std::string name;                // the table key in the file
+  std::string code;                // e.g. "yade", "lammps", "bullet", "chrono-recorded"
+  std::string variant;             // e.g. "naive"; "" = the code's standard mapping
+  std::vector<std::string> metrics;  // empty = every metric
+  std::vector<std::string> models;   // empty = every model
+  std::string reason;
+};
+
 struct Scenario {
   std::string source_file;
   std::string test;
   TestKind kind = TestKind::normal_impact;
   std::string description;
   std::vector<Case> cases;         // models x sweep values, in file order
-  std::vector<Tolerance> tolerances;
+  std::vector<Tolerance> tolerances;        // against the closed forms
+  std::vector<Tolerance> cross_tolerances;  // one code against another (same metric, same case)
+  std::vector<ExpectedDivergence> expected_divergences;
   std::map<std::string, std::string> notes;  // metric -> explanation written in the file
 };
 
