@@ -11,6 +11,8 @@
 #include <iostream>
 #include <map>
 
+#include "demcheck/harness/cross_code.h"
+#include "demcheck/harness/recorded.h"
 #include "demcheck/harness/results_io.h"
 #include "demcheck/harness/scenario.h"
 #include "demcheck/harness/verify.h"
@@ -93,7 +95,10 @@ int run_command(const std::string& file, const std::string& out_dir, int threads
   const std::vector<CaseResult> results = run_cases(scenario.cases, threads, true);
   const double seconds = seconds_since(start);
   for (const CaseResult& r : results) write_case_outputs(r, out_dir);
-  const std::vector<Row> rows = compare_with_analytic(scenario, results);
+  CodeResults solver;
+  solver.code = "solver";
+  solver.results = results;
+  const std::vector<Row> rows = compare_with_analytic(scenario, solver);
   const std::vector<std::string> warnings = warnings_of(results);
   for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
   write_tables(rows, out_dir, header("demcheck run " + file, seconds, warnings));
@@ -103,37 +108,94 @@ int run_command(const std::string& file, const std::string& out_dir, int threads
   return any_failure(rows) ? kExitFail : 0;
 }
 
-int verify_command(const std::string& scenario_dir, const std::string& out_dir, int threads) {
+struct VerifyOptions {
+  std::string scenario_dir;
+  std::string out_dir;
+  int threads = 1;
+  bool require_all = false;
+  bool solver_only = false;
+  double timeout_seconds = 300.0;
+};
+
+// Wall time and version per code, summed over the scenarios.
+std::string codes_table(const std::vector<std::vector<CodeResults>>& matrix, double total_seconds) {
+  std::string md = fmt::format("Wall time of the whole run: {:.2f} s.\n\n| code | version | wall time (s, summed over "
+                               "its processes) | status |\n|---|---|---|---|\n", total_seconds);
+  for (std::size_t k = 0; k < matrix.front().size(); ++k) {
+    double seconds = 0.0;
+    for (const auto& scenario : matrix) seconds += scenario[k].wall_seconds;
+    const CodeResults& c = matrix.front()[k];
+    const std::string name = c.variant.empty() ? c.code : c.code + " (" + c.variant + ")";
+    md += fmt::format("| {} | {} | {:.2f} | {} |\n", name, c.version.empty() ? "-" : c.version, seconds,
+                      c.missing.empty() ? c.description : "unavailable: " + c.missing);
+  }
+  return md + "\n";
+}
+
+int verify_command(const VerifyOptions& options) {
   // Every file is validated before anything runs: bad input stops the run with nothing written.
   std::vector<Scenario> scenarios;
   try {
-    for (const std::string& file : scenario_files(scenario_dir)) scenarios.push_back(load_scenario(file));
+    for (const std::string& file : scenario_files(options.scenario_dir)) scenarios.push_back(load_scenario(file));
   } catch (const ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
   }
   if (scenarios.empty()) {
-    std::cerr << scenario_dir << ": no scenario files (*.toml)\n";
+    std::cerr << options.scenario_dir << ": no scenario files (*.toml)\n";
     return kExitBadInput;
   }
-  std::vector<Row> rows;
-  std::vector<std::string> warnings;
   const auto start = std::chrono::steady_clock::now();
-  for (const Scenario& scenario : scenarios) {
-    const auto scenario_start = std::chrono::steady_clock::now();
-    const std::vector<CaseResult> results = run_cases(scenario.cases, threads, false);
-    const std::vector<Row> scenario_rows = compare_with_analytic(scenario, results);
-    rows.insert(rows.end(), scenario_rows.begin(), scenario_rows.end());
-    for (const std::string& w : warnings_of(results)) warnings.push_back(scenario.test + " " + w);
-    std::cout << fmt::format("{:<16} {:>4} cases {:>7.2f} s\n", scenario.test, scenario.cases.size(),
-                             seconds_since(scenario_start));
+  MatrixOptions matrix_options;
+  matrix_options.threads = options.threads;
+  matrix_options.work_dir = (std::filesystem::path(options.out_dir) / "work").string();
+  matrix_options.timeout_seconds = options.timeout_seconds;
+  matrix_options.solver_only = options.solver_only;
+  const std::vector<std::vector<CodeResults>> matrix = run_matrix(scenarios, matrix_options);
+
+  std::vector<Row> rows;
+  std::vector<PairwiseEntry> pairwise;
+  std::vector<std::string> warnings;
+  for (std::size_t si = 0; si < scenarios.size(); ++si) {
+    const Scenario& s = scenarios[si];
+    const std::vector<CodeResults>& codes = matrix[si];
+    auto append = [&rows](std::vector<Row> more) { rows.insert(rows.end(), more.begin(), more.end()); };
+    for (const CodeResults& code : codes) append(compare_with_analytic(s, code));
+    for (std::size_t k = 1; k < codes.size(); ++k) append(compare_codes(s, codes[k], codes[0]));
+    append(trajectory_divergence(s, codes));
+    const std::vector<PairwiseEntry> entries = pairwise_summary(s, codes);
+    pairwise.insert(pairwise.end(), entries.begin(), entries.end());
+    for (const std::string& w : warnings_of(codes[0].results)) warnings.push_back(s.test + " " + w);
+  }
+  if (!options.solver_only) {
+    try {
+      const std::vector<Row> recorded = chrono_recorded_rows(scenarios, matrix, DEMCHECK_CHRONO_DATA);
+      rows.insert(rows.end(), recorded.begin(), recorded.end());
+    } catch (const std::exception& e) {
+      std::cerr << "chrono-recorded: " << e.what() << "\n";
+      return kExitBadInput;
+    }
   }
   const double seconds = seconds_since(start);
   for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
-  write_tables(rows, out_dir, header("demcheck verify", seconds, warnings));
-  std::cout << fmt::format("{} rows in {:.2f} s -> {}/results.json\n", rows.size(), seconds, out_dir);
+  const std::string timing = codes_table(matrix, seconds);
+  write_tables(rows, options.out_dir, header("demcheck verify", seconds, warnings) + "\n" + timing +
+                                           pairwise_markdown(pairwise));
+  std::cout << timing;
+  std::cout << fmt::format("{} rows in {:.2f} s -> {}/results.json\n", rows.size(), seconds, options.out_dir);
   print_summary(rows, std::cout);
-  return any_failure(rows) ? kExitFail : 0;
+  bool missing = false;
+  for (const CodeResults& c : matrix.front())
+    if (!c.missing.empty()) {
+      std::cout << fmt::format("  {} unavailable: {}\n", c.code, c.missing);
+      missing = true;
+    }
+  if (any_failure(rows)) return kExitFail;
+  if (options.require_all && missing) {
+    std::cout << "  --require-all: a reference code is not installed\n";
+    return kExitFail;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -150,12 +212,20 @@ int main(int argc, char** argv) {
   run->add_option("FILE", file, "scenario file (.toml)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", run_out, "output folder")->required();
 
-  std::string verify_out = "reports/verify", scenario_dir = DEMCHECK_SCENARIO_DIR;
-  CLI::App* verify = app.add_subcommand("verify", "run every bundled scenario and write the divergence table "
-                                                  "(results.json, results.md); exit 1 if any row fails");
-  verify->add_option("--out", verify_out, "output folder (default reports/verify)");
-  verify->add_option("--scenarios", scenario_dir, "folder of scenario files (default: the bundled ones)")
+  VerifyOptions verify_options;
+  verify_options.out_dir = "reports/verify";
+  verify_options.scenario_dir = DEMCHECK_SCENARIO_DIR;
+  CLI::App* verify = app.add_subcommand("verify", "run every bundled scenario through the solver and every "
+                                                  "reference code and write the divergence table (results.json, "
+                                                  "results.md); exit 1 if any row fails");
+  verify->add_option("--out", verify_options.out_dir, "output folder (default reports/verify)");
+  verify->add_option("--scenarios", verify_options.scenario_dir, "folder of scenario files (default: the bundled ones)")
       ->check(CLI::ExistingDirectory);
+  verify->add_flag("--require-all", verify_options.require_all,
+                   "fail if a reference code (lmp, yade) is not installed, instead of reporting it unavailable");
+  verify->add_flag("--solver-only", verify_options.solver_only, "run the solver and the closed forms only");
+  verify->add_option("--timeout", verify_options.timeout_seconds, "seconds per reference process (default 300)")
+      ->check(CLI::PositiveNumber);
 
   try {
     app.parse(argc, argv);
@@ -164,7 +234,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return run_command(file, run_out, threads);
-    return verify_command(scenario_dir, verify_out, threads);
+    verify_options.threads = threads;
+    return verify_command(verify_options);
   } catch (const std::exception& e) {
     std::cerr << "demcheck: " << e.what() << "\n";
     return kExitFail;

@@ -22,10 +22,13 @@ struct ReferenceContext {
 using GroupRunner = std::function<std::vector<RunOutput>(const std::vector<Case>& group, const ReferenceContext&)>;
 
 struct ReferenceCode {
-  std::string name;                 // results.json "code", e.g. "lammps", "lammps-naive", "yade", "bullet"
+  std::string name;                 // results.json "code", e.g. "lammps", "yade", "bullet"
+  std::string variant;              // results.json "variant": "" for the standard mapping, e.g. "naive"
   std::string description;          // one line for the report, e.g. "the rigid-body limit"
   GroupRunner run_group;
   std::function<std::string()> version;  // the version string of the program or library used
+  // "" when the code can run here, else why not (e.g. "lmp not found in PATH"); the registry sets it.
+  std::function<std::string()> missing;
 };
 
 }  // namespace demcheck

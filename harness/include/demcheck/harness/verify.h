@@ -21,10 +21,6 @@ struct CaseResult {
 // not depend on the thread count (each case is an independent simulation).
 std::vector<CaseResult> run_cases(const std::vector<Case>& cases, int threads, bool keep_trajectories);
 
-// Divergence rows of one scenario: every observable against its closed form, graded with the
-// scenario file's tolerances; sweep-level metrics carry the case label "sweep".
-std::vector<Row> compare_with_analytic(const Scenario& scenario, const std::vector<CaseResult>& results);
-
 // Writes per case DIR/<model>_<label>/trajectory.csv, contacts.csv and observables.json.
 void write_case_outputs(const CaseResult& result, const std::string& dir);
 

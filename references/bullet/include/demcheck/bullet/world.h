@@ -51,12 +51,14 @@ class CaseWorld {
 
   // One fixed step of Case::dt (stepSimulation(dt, 0)).
   void step();
+  // One step, returning the frame of the state it started from (time `time`), as the solver runner
+  // records forces at the state they act on: the bodies at that state; force and torque = the
+  // momentum change of the step / dt; the contacts = every point Bullet detected at that state
+  // and solved in the step (distance <= the processing threshold 0), with the step's impulses / dt.
+  Frame step_recorded(double time);
   // Free bodies receive their BodySpec velocities (the launch after settling).
   void launch();
   void set_gravity(const Vec3& g);
-  // The state after the last step, time `time`: bodies, and every contact point the solver
-  // processed in that step (distance <= the processing threshold 0).
-  Frame record(double time);
 
   btDiscreteDynamicsWorld& world() { return *world_; }
   btRigidBody& body(int k) { return *bodies_[static_cast<std::size_t>(k)]; }
@@ -71,7 +73,7 @@ class CaseWorld {
   std::unique_ptr<btDiscreteDynamicsWorld> world_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btRigidBody>> bodies_;
-  std::vector<Vec3> previous_velocity_, previous_angular_velocity_;
+  void read_contacts(Frame& f) const;
 };
 
 inline Vec3 to_eigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }

@@ -30,22 +30,18 @@ std::string lmp_program();
 // twisting resistance between two spheres (not extracted).
 std::string unavailable_reason(const Case& c);
 
-// Atom ids of the deck: case `case_index` (index in the runnable cases), body `body` (Case::bodies).
+// Atom ids of a deck: LAMMPS atom `id` (1-based within its block) is body `body` (index in
+// Case::bodies) of case `case_index` (index in the group).
 struct AtomRef {
-  int id = 0;            // LAMMPS atom id, 1-based
-  int type = 0;          // LAMMPS atom type
+  int id = 0;
+  int type = 0;
   std::size_t case_index = 0;
   int body = 0;
 };
 
-// The atoms of a deck in id order (plates are walls, not atoms).
-std::vector<AtomRef> atom_layout(const std::vector<Case>& group);
-
-// Case k is shifted by (0, k * case_spacing, 0) so that cases never touch.
-double case_spacing(const std::vector<Case>& group);
-
 // The input deck for a group of runnable cases (same dt, duration, settle_time, gravity_start,
-// record_every). Writes atoms.dump (per atom) and, if any case has two spheres, pairs.dump.
+// record_every). Cases run in blocks (one simulation each, `clear` between them); block b writes
+// atoms_<b>.dump (per atom) and, if a case of it has two spheres, pairs_<b>.dump.
 std::string make_deck(const std::vector<Case>& group, Mapping mapping);
 
 // One frame of `dump custom` with the columns the deck asks for.
@@ -73,8 +69,11 @@ std::vector<DumpFrame> parse_atom_dump(const std::string& text);
 // Adds pairs.dump text to frames of the same steps (throws on a step missing from `frames`).
 void parse_pair_dump(const std::string& text, std::vector<DumpFrame>& frames);
 
-// The Trajectory of runnable case `case_index` of the group from the parsed dumps.
-Trajectory to_trajectory(const std::vector<Case>& group, std::size_t case_index,
-                         const std::vector<DumpFrame>& frames);
+// The block of each case of the group (which atoms_<b>.dump holds it).
+std::vector<std::size_t> block_of_cases(const std::vector<Case>& group, Mapping mapping);
+
+// The Trajectory of case `case_index` of the group from the parsed dumps of its block.
+Trajectory to_trajectory(const std::vector<Case>& group, std::size_t case_index, Mapping mapping,
+                         const std::vector<DumpFrame>& block_frames);
 
 }  // namespace demcheck::lammps

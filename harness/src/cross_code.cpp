@@ -1,0 +1,305 @@
+// The matrix of scenarios x codes, run on a pool of workers, and the cross-code measures.
+#include "demcheck/harness/cross_code.h"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "demcheck/bullet/bullet.h"
+#include "demcheck/lammps/lammps.h"
+#include "demcheck/harness/subprocess.h"
+#include "demcheck/yade/yade.h"
+#include "observables_util.h"
+
+namespace demcheck {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string code_label(const CodeResults& c) { return c.variant.empty() ? c.code : c.code + " (" + c.variant + ")"; }
+
+// Runs the jobs on `threads` workers; each job is independent and writes only its own results.
+void run_jobs(std::vector<std::function<void()>>& jobs, int threads) {
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t k = next++; k < jobs.size(); k = next++) jobs[k]();
+  };
+  std::vector<std::thread> pool;
+  const int count = std::max(1, std::min<int>(threads, static_cast<int>(jobs.size())));
+  for (int k = 0; k < count; ++k) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+}
+
+void finish_case(CaseResult& r, const Case& c) {
+  r.source = &c;
+  if (r.run.status == "ok") r.observables = extract_observables(c, r.run.trajectory);
+  if (!keeps_trajectory(c)) r.run.trajectory = Trajectory{};
+}
+
+}  // namespace
+
+namespace {
+
+std::function<std::string()> program_missing(std::function<std::string()> program) {
+  return [program] {
+    const std::string name = program();
+    return find_in_path(name).empty() ? name + " not found in PATH" : std::string();
+  };
+}
+
+}  // namespace
+
+// The registry of reference codes: adding a code is one line here and one folder in references/.
+std::vector<ReferenceCode> reference_codes() {
+  std::vector<ReferenceCode> codes;
+  codes.push_back(lammps::reference_code(lammps::Mapping::workaround));
+  ReferenceCode naive = lammps::reference_code(lammps::Mapping::naive);
+  naive.variant = "naive";
+  codes.push_back(naive);
+  codes.push_back(yade::reference_code());
+  codes.push_back(bullet::reference_code());
+  codes[0].missing = codes[1].missing = program_missing(lammps::lmp_program);
+  codes[2].missing = program_missing([] {
+    const char* env = std::getenv("DEMCHECK_YADE");
+    return std::string(env != nullptr && *env != '\0' ? env : "yade");
+  });
+  codes[3].missing = [] { return std::string(); };  // linked in process
+  return codes;
+}
+
+bool keeps_trajectory(const Case& c) {
+  switch (c.kind) {
+    case TestKind::sliding:
+    case TestKind::rolling:
+    case TestKind::spinning: return true;
+    case TestKind::normal_impact: return c.label == "e=0.500";
+    default: return false;
+  }
+}
+
+std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& scenarios, const MatrixOptions& options) {
+  const std::vector<ReferenceCode> references = options.solver_only ? std::vector<ReferenceCode>{} : reference_codes();
+  std::vector<std::vector<CodeResults>> matrix(scenarios.size());
+  std::vector<std::function<void()>> jobs;
+  std::mutex time_lock;
+  for (std::size_t si = 0; si < scenarios.size(); ++si) {
+    const Scenario& s = scenarios[si];
+    matrix[si].resize(1 + references.size());
+    CodeResults& solver = matrix[si][0];
+    solver.code = "solver";
+    solver.description = "demcheck's own solver";
+    solver.results.resize(s.cases.size());
+    for (std::size_t k = 0; k < s.cases.size(); ++k) {
+      jobs.push_back([&, si, k] {
+        const Case& c = scenarios[si].cases[k];
+        CaseResult& r = matrix[si][0].results[k];
+        const auto start = std::chrono::steady_clock::now();
+        r.run = run_solver(c);
+        r.run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        finish_case(r, c);
+        std::lock_guard<std::mutex> lock(time_lock);
+        matrix[si][0].wall_seconds += r.run.wall_seconds;
+      });
+    }
+    for (std::size_t ri = 0; ri < references.size(); ++ri) {
+      CodeResults& code = matrix[si][1 + ri];
+      code.code = references[ri].name;
+      code.variant = references[ri].variant;
+      code.description = references[ri].description;
+      code.results.resize(s.cases.size());
+      code.missing = references[ri].missing ? references[ri].missing() : std::string();
+      if (!code.missing.empty()) {
+        for (std::size_t k = 0; k < s.cases.size(); ++k) {
+          code.results[k].source = &s.cases[k];
+          code.results[k].run.status = "unavailable";
+          code.results[k].run.log = "not installed: " + code.missing;
+        }
+        continue;
+      }
+      if (si == 0 && references[ri].version) code.version = references[ri].version();
+      // One group per model: the cases of a sweep, in one process.
+      std::vector<NormalModel> models;
+      for (const Case& c : s.cases)
+        if (std::find(models.begin(), models.end(), c.model) == models.end()) models.push_back(c.model);
+      for (NormalModel model : models) {
+        jobs.push_back([&, si, ri, model] {
+          const Scenario& sc = scenarios[si];
+          std::vector<std::size_t> indices;
+          std::vector<Case> group;
+          for (std::size_t k = 0; k < sc.cases.size(); ++k)
+            if (sc.cases[k].model == model) {
+              indices.push_back(k);
+              group.push_back(sc.cases[k]);
+            }
+          CodeResults& cr = matrix[si][1 + ri];
+          ReferenceContext context;
+          context.timeout_seconds = options.timeout_seconds;
+          context.work_dir = (std::filesystem::path(options.work_dir) /
+                              (cr.variant.empty() ? cr.code : cr.code + "-" + cr.variant) / sc.test /
+                              std::filesystem::path(sc.source_file).stem() / to_string(model))
+                                 .string();
+          std::filesystem::create_directories(context.work_dir);
+          const auto start = std::chrono::steady_clock::now();
+          std::vector<RunOutput> outputs;
+          try {
+            outputs = references[ri].run_group(group, context);
+          } catch (const std::exception& e) {
+            outputs.assign(group.size(), RunOutput{});
+            for (RunOutput& o : outputs) {
+              o.status = "failed";
+              o.log = std::string("the adapter threw: ") + e.what() + "; work folder: " + context.work_dir;
+            }
+          }
+          const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          if (outputs.size() != group.size()) {
+            outputs.assign(group.size(), RunOutput{});
+            for (RunOutput& o : outputs) {
+              o.status = "failed";
+              o.log = "the adapter returned a wrong number of cases; work folder: " + context.work_dir;
+            }
+          }
+          for (std::size_t n = 0; n < indices.size(); ++n) {
+            cr.results[indices[n]].run = std::move(outputs[n]);
+            finish_case(cr.results[indices[n]], sc.cases[indices[n]]);
+          }
+          std::lock_guard<std::mutex> lock(time_lock);
+          cr.wall_seconds += seconds;
+        });
+      }
+    }
+  }
+  run_jobs(jobs, options.threads);
+  return matrix;
+}
+
+namespace {
+
+// The moving body's state of trajectory `t` at time `time`, interpolated linearly between frames.
+bool sample_at(const Trajectory& t, int body, double time, BodySample& out) {
+  const auto& f = t.frames;
+  if (f.empty() || time < f.front().time || time > f.back().time) return false;
+  auto upper = std::lower_bound(f.begin(), f.end(), time, [](const Frame& a, double x) { return a.time < x; });
+  if (upper == f.begin()) {
+    out = upper->bodies[body];
+    return true;
+  }
+  const Frame& b = *upper;
+  const Frame& a = *(upper - 1);
+  const double w = b.time > a.time ? (time - a.time) / (b.time - a.time) : 0.0;
+  const BodySample& sa = a.bodies[body];
+  const BodySample& sb = b.bodies[body];
+  out.position = (1 - w) * sa.position + w * sb.position;
+  out.velocity = (1 - w) * sa.velocity + w * sb.velocity;
+  out.angular_velocity = (1 - w) * sa.angular_velocity + w * sb.angular_velocity;
+  return true;
+}
+
+struct Difference {
+  double max = 0.0, sum_squares = 0.0;
+  long count = 0;
+  void add(double d) {
+    max = std::max(max, d);
+    sum_squares += d * d;
+    ++count;
+  }
+  double rms() const { return count > 0 ? std::sqrt(sum_squares / static_cast<double>(count)) : kNaN; }
+};
+
+}  // namespace
+
+std::vector<Row> trajectory_divergence(const Scenario& s, const std::vector<CodeResults>& codes) {
+  std::vector<Row> rows;
+  for (std::size_t a = 0; a < codes.size(); ++a) {
+    for (std::size_t b = a + 1; b < codes.size(); ++b) {
+      for (std::size_t k = 0; k < s.cases.size(); ++k) {
+        const CaseResult& ra = codes[a].results[k];
+        const CaseResult& rb = codes[b].results[k];
+        const Case& c = s.cases[k];
+        if (!keeps_trajectory(c) || ra.run.status != "ok" || rb.run.status != "ok") continue;
+        if (ra.run.trajectory.frames.empty() || rb.run.trajectory.frames.empty()) continue;
+        const int body = obs::moving_body(c);
+        Difference position, velocity, spin;
+        for (const Frame& f : ra.run.trajectory.frames) {
+          BodySample other;
+          if (!sample_at(rb.run.trajectory, body, f.time, other)) continue;
+          const BodySample& mine = f.bodies[body];
+          position.add((mine.position - other.position).norm());
+          velocity.add((mine.velocity - other.velocity).norm());
+          spin.add((mine.angular_velocity - other.angular_velocity).norm());
+        }
+        const std::pair<const char*, double> values[] = {
+            {"traj_position_max", position.max},     {"traj_position_rms", position.rms()},
+            {"traj_velocity_max", velocity.max},     {"traj_velocity_rms", velocity.rms()},
+            {"traj_angular_velocity_max", spin.max}, {"traj_angular_velocity_rms", spin.rms()}};
+        for (const auto& [metric, value] : values) {
+          Row row;
+          row.test = s.test;
+          row.case_label = c.label;
+          row.model = to_string(c.model);
+          row.code = codes[a].code;
+          row.variant = codes[a].variant;
+          row.metric = metric;
+          row.value = position.count > 0 ? value : kNaN;
+          row.expected = 0.0;
+          row.reference = code_label(codes[b]);
+          row.tol = kNaN;
+          row.abs_err = row.value;
+          row.rel_err = kNaN;
+          row.status = "info";
+          row.note = fmt::format("moving body '{}', {} common frames aligned on {}'s times", c.bodies[body].name,
+                                 position.count, code_label(codes[a]));
+          rows.push_back(row);
+        }
+      }
+    }
+  }
+  return rows;
+}
+
+std::vector<PairwiseEntry> pairwise_summary(const Scenario& s, const std::vector<CodeResults>& codes) {
+  std::vector<PairwiseEntry> entries;
+  for (std::size_t a = 0; a < codes.size(); ++a) {
+    for (std::size_t b = a + 1; b < codes.size(); ++b) {
+      std::map<std::string, PairwiseEntry> by_metric;
+      for (std::size_t k = 0; k < s.cases.size(); ++k) {
+        const CaseResult& ra = codes[a].results[k];
+        const CaseResult& rb = codes[b].results[k];
+        if (ra.run.status != "ok" || rb.run.status != "ok") continue;
+        for (const auto& [metric, va] : ra.observables.values) {
+          auto vb = rb.observables.values.find(metric);
+          if (vb == rb.observables.values.end() || !std::isfinite(va) || !std::isfinite(vb->second)) continue;
+          PairwiseEntry& e = by_metric[metric];
+          e.max_abs_difference = std::max(e.max_abs_difference, std::abs(va - vb->second));
+          ++e.compared;
+        }
+      }
+      for (auto& [metric, e] : by_metric) {
+        e.test = s.test;
+        e.metric = metric;
+        e.code_a = code_label(codes[a]);
+        e.code_b = code_label(codes[b]);
+        entries.push_back(e);
+      }
+    }
+  }
+  return entries;
+}
+
+std::string pairwise_markdown(const std::vector<PairwiseEntry>& entries) {
+  std::string md = "## Pairwise summary\n\nMax |difference| of each metric between two codes, over the cases "
+                   "and models both ran.\n\n| test | metric | code A | code B | max abs difference | compared |\n"
+                   "|---|---|---|---|---|---|\n";
+  for (const PairwiseEntry& e : entries)
+    md += fmt::format("| {} | {} | {} | {} | {:.6g} | {} |\n", e.test, e.metric, e.code_a, e.code_b,
+                      e.max_abs_difference, e.compared);
+  return md + "\n";
+}
+
+}  // namespace demcheck

@@ -1,0 +1,167 @@
+// Every recorded CSV file -> RecordedCase values matched to our scenario's cases. Checks that span
+// rows (a model or mode whose row repeats another's cell for cell) are made per file, after reading.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "csv_table.h"
+#include "demcheck/chrono/chrono.h"
+#include "metrics.h"
+#include "recorded_run.h"
+
+namespace demcheck::chrono {
+
+namespace {
+
+// Two sweep values are one case within this (the scenario parser drops values closer than 1e-9).
+constexpr double kSameSweepValue = 1e-9;
+
+std::vector<const Case*> cases_of(const std::vector<Scenario>& scenarios, TestKind kind) {
+  std::vector<const Case*> found;
+  for (const Scenario& s : scenarios)
+    for (const Case& c : s.cases)
+      if (c.kind == kind) found.push_back(&c);
+  return found;
+}
+
+const Case* matching_case(const std::vector<const Case*>& cases, const RecordedRun& run) {
+  for (const Case* c : cases) {
+    if (c->model != run.model) continue;
+    if (!run.sweep_value) {
+      if (c->sweep_name.empty()) return c;
+    } else if (!c->sweep_name.empty() && std::abs(c->sweep_value - *run.sweep_value) <= kSameSweepValue) {
+      return c;
+    }
+  }
+  return nullptr;
+}
+
+// Our label for a value no case of ours has: "{sweep name}={value}" with the decimals of the
+// scenario's own labels ("phi=10.0"), or the test's single case label. Only when the scenarios have
+// no case of this test at all does it fall back on the names of the bundled scenario files.
+std::string label_without_case(const std::vector<const Case*>& cases, const RecordedRun& run) {
+  for (const Case* c : cases) {
+    if (run.sweep_value && !c->sweep_name.empty()) {
+      const std::size_t point = c->label.find('.');
+      const int digits = point == std::string::npos ? 0 : static_cast<int>(c->label.size() - point - 1);
+      return fmt::format("{}={:.{}f}", c->sweep_name, *run.sweep_value, digits);
+    }
+    if (!run.sweep_value && c->sweep_name.empty()) return c->label;
+  }
+  switch (run.kind) {
+    case TestKind::cohesion: return fmt::format("g={:.1f}", *run.sweep_value);
+    case TestKind::normal_impact: return fmt::format("e={:.3f}", *run.sweep_value);
+    case TestKind::oblique_impact: return fmt::format("phi={:.1f}", *run.sweep_value);
+    case TestKind::sliding: return "box v0=5";
+    case TestKind::rolling: return "v0=1";
+    case TestKind::spinning: return "w0=1";
+    case TestKind::stack: return "5 spheres";
+  }
+  return "";
+}
+
+// The row's cells without the given column: equal keys mean "the same run but for that column".
+std::string cells_without(const CsvRow& row, std::size_t skipped) {
+  std::string key;
+  for (std::size_t k = 0; k < row.cells.size(); ++k)
+    if (k != skipped) key += row.cells[k] + ",";
+  return key;
+}
+
+// A recorded row that repeats, cell for cell, another row of the same file that differs only in the
+// normal model (t3_seq and t4_seq: Flores = Hooke) cannot be told apart from it: say so loudly rather
+// than present it as that model's result.
+void flag_repeated_models(const CsvTable& table, std::vector<RecordedCase>& out, std::size_t first) {
+  const std::size_t model_column = table.column.at("model");
+  std::map<std::string, std::size_t> seen;  // key -> row index
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const auto [it, fresh] = seen.emplace(cells_without(table.rows[r], model_column), r);
+    if (fresh) continue;
+    RecordedCase& rc = out[first + r];
+    const CsvRow& earlier = table.rows[it->second];
+    const std::string other = cell(table, earlier, "model");
+    rc.parameter_mismatches.insert(
+        rc.parameter_mismatches.begin(),
+        fmt::format("model: this {} row repeats the {} row of line {} cell for cell: the recorded run cannot be "
+                    "told apart from {}, so these are not {} values", rc.model, other, earlier.line, other, rc.model));
+    for (auto& [metric, value] : rc.values)
+      rc.notes[metric] += (rc.notes[metric].empty() ? "" : "; ") +
+                          fmt::format("identical to the recorded {} row (line {}): not a {} result", other, earlier.line, rc.model);
+  }
+}
+
+// In the tests where the tangential force acts (4, 5, 6), MultiStep must differ from OneStep, which
+// keeps no memory. A MultiStep row that repeats its OneStep row (t4_seq) shows no memory either.
+void flag_repeated_modes(const CsvTable& table, TestKind kind, std::vector<RecordedCase>& out, std::size_t first) {
+  if (kind != TestKind::oblique_impact && kind != TestKind::sliding && kind != TestKind::rolling) return;
+  const std::size_t mode_column = table.column.at("mode");
+  std::map<std::string, std::size_t> seen;
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const auto [it, fresh] = seen.emplace(cells_without(table.rows[r], mode_column), r);
+    if (fresh) continue;
+    RecordedCase& rc = out[first + r];
+    const int line = table.rows[it->second].line;
+    for (auto& [metric, value] : rc.values)
+      rc.notes[metric] += (rc.notes[metric].empty() ? "" : "; ") +
+                          fmt::format("identical to the OneStep row (line {}): this MultiStep run shows no tangential "
+                                      "memory either", line);
+  }
+}
+
+void read_file(const std::string& path, const std::vector<Scenario>& scenarios, std::vector<RecordedCase>& out) {
+  const CsvTable table = read_csv(path);
+  const std::string& id = table.header.front();
+  const std::optional<TestKind> kind = test_of_id(id);
+  if (!kind) fail_at(table, 1, "the first column must name the test (t1 .. t7), got \"" + id + "\"");
+  require_columns(table, required_columns(*kind));
+  const std::vector<const Case*> cases = cases_of(scenarios, *kind);
+  const std::size_t first = out.size();
+  for (const CsvRow& row : table.rows) {
+    if (row.cells.front() != id)
+      fail_at(table, row.line, "first cell \"" + row.cells.front() + "\", expected \"" + id + "\" as in the header");
+    const RecordedRun run = read_run(table, row, *kind);
+    RecordedMetrics metrics = map_metrics(table, row, run);
+    RecordedCase rc;
+    rc.model = to_string(run.model);
+    rc.variant = run.variant;
+    rc.source = run.source;
+    rc.values = std::move(metrics.values);
+    rc.notes = std::move(metrics.notes);
+    const Case* c = matching_case(cases, run);
+    rc.test = c != nullptr ? c->test : !cases.empty() ? cases.front()->test : to_string(*kind);
+    rc.case_label = c != nullptr ? c->label : label_without_case(cases, run);
+    if (c == nullptr) {
+      rc.parameter_mismatches.push_back(fmt::format("no matching case of ours: no {} case {} for model {}", rc.test,
+                                                    rc.case_label, rc.model));
+    } else {
+      bool defining = false;
+      rc.parameter_mismatches = compare_parameters(run.settings, *c, defining);
+      if (defining)
+        rc.parameter_mismatches.insert(rc.parameter_mismatches.begin(),
+                                       fmt::format("no matching case of ours: the nearest, {} {} ({}), differs in the "
+                                                   "scenario parameters below", c->test, c->label, rc.model));
+    }
+    out.push_back(std::move(rc));
+  }
+  flag_repeated_models(table, out, first);
+  flag_repeated_modes(table, *kind, out, first);
+}
+
+}  // namespace
+
+std::vector<RecordedCase> load_recorded(const std::string& data_dir, const std::vector<Scenario>& scenarios) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (!fs::is_directory(data_dir, error)) throw std::runtime_error(data_dir + ": not a directory of recorded files");
+  std::vector<std::string> files;
+  for (const fs::directory_entry& entry : fs::directory_iterator(data_dir))
+    if (entry.is_regular_file() && entry.path().extension() == ".csv") files.push_back(entry.path().string());
+  std::sort(files.begin(), files.end());
+  std::vector<RecordedCase> out;
+  for (const std::string& path : files) read_file(path, scenarios, out);
+  return out;
+}
+
+}  // namespace demcheck::chrono

@@ -1,0 +1,203 @@
+// The LAMMPS input deck of a group of cases (pair_style granular, fix wall/gran granular).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "demcheck/lammps/lammps.h"
+#include "layout.h"
+#include "mapping.h"
+
+namespace demcheck::lammps {
+
+namespace {
+
+constexpr double kPi = detail::kPi;
+constexpr double kSkinPerRadius = 0.1;
+constexpr double kDomainMargin = 2.0;  // [m] around every body; `boundary m m m` grows it as needed
+
+// Shortest text that reads back to the same double.
+std::string g17(double v) { return fmt::format("{}", v); }
+
+std::string ids(const std::vector<int>& atoms) {
+  std::string s;
+  for (int a : atoms) s += fmt::format(" {}", a);
+  return s;
+}
+
+// Per-atom columns of atoms_<b>.dump; parse_atom_dump reads them by name.
+std::string atom_columns(const detail::Block& block) {
+  std::string s = "id x y z vx vy vz omegax omegay omegaz fx fy fz tqx tqy tqz";
+  for (std::size_t w = 0; w < block.walls.size(); ++w)
+    s += fmt::format(" f_wall_{0}[1] f_wall_{0}[2] f_wall_{0}[3] f_wall_{0}[4]", w + 1);
+  return s;
+}
+
+void write_block(std::ostringstream& deck, const std::vector<Case>& group, const detail::Layout& layout,
+                 std::size_t b, Mapping mapping) {
+  const detail::Block& block = layout.blocks[b];
+  const Case& first = group[block.cases.front()];
+  auto slot_of = [&](std::size_t case_index) {
+    return static_cast<std::size_t>(std::find(block.cases.begin(), block.cases.end(), case_index) - block.cases.begin());
+  };
+  auto position = [&](const AtomRef& a) {
+    const Case& c = group[a.case_index];
+    return Vec3(c.bodies[a.body].position + detail::case_offset(layout.spacing, slot_of(a.case_index)));
+  };
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (const AtomRef& a : block.atoms) {
+    lo = lo.cwiseMin(position(a));
+    hi = hi.cwiseMax(position(a));
+  }
+  double smallest_radius = 1e300;
+  for (const AtomRef& a : block.atoms) smallest_radius = std::min(smallest_radius, group[a.case_index].bodies[a.body].radius);
+  lo.array() -= kDomainMargin;
+  hi.array() += kDomainMargin;
+
+  if (b > 0) deck << "\nclear\n";
+  deck << fmt::format("# ---- block {}: {} case(s)\n", b, block.cases.size());
+  deck << "units si\natom_style sphere\natom_modify map array\nboundary m m m\nnewton off\n"
+          "comm_modify vel yes\n";
+  deck << fmt::format("region domain block {} {} {} {} {} {} units box\n", g17(lo.x()), g17(hi.x()), g17(lo.y()),
+                      g17(hi.y()), g17(lo.z()), g17(hi.z()));
+  deck << fmt::format("create_box {} domain\n", block.atoms.size());
+  for (const AtomRef& a : block.atoms) {
+    const Case& c = group[a.case_index];
+    const BodySpec& body = c.bodies[a.body];
+    const Vec3 x = position(a);
+    // Mass and inertia through diameter and density: rho = m / (4/3 pi r^3) (1 kg at d = 1 m: 6/pi).
+    const double density = body.mass / (4.0 / 3.0 * kPi * body.radius * body.radius * body.radius);
+    deck << fmt::format("# atom {}: case \"{}\" body \"{}\"\n", a.id, c.label, body.name);
+    deck << fmt::format("create_atoms {} single {} {} {} units box\n", a.type, g17(x.x()), g17(x.y()), g17(x.z()));
+    deck << fmt::format("set atom {} diameter {} density {}\n", a.id, g17(2.0 * body.radius), g17(density));
+  }
+  // A skin of a tenth of the smallest radius, rebuilt whenever needed: the default SI skin (1 mm)
+  // with delayed rebuilds misses contacts ("Dangerous builds").
+  deck << fmt::format("neighbor {} bin\nneigh_modify delay 0 every 1 check yes\n", g17(kSkinPerRadius * smallest_radius));
+  deck << "pair_style granular\n";
+  deck << "# bodies of different cases never touch: null coefficients\n";
+  deck << "pair_coeff * * hooke 0.0 0.0 tangential linear_nohistory 0.0 0.0\n";
+  for (const AtomRef& a : block.atoms)
+    for (const AtomRef& o : block.atoms)
+      if (o.id > a.id && o.case_index == a.case_index) {
+        const Case& c = group[a.case_index];
+        deck << fmt::format("pair_coeff {} {} {}\n", a.type, o.type,
+                            detail::contact_coefficients(c, c.bodies[a.body], c.bodies[o.body], false, mapping));
+      }
+  for (std::size_t w = 0; w < block.walls.size(); ++w) {
+    deck << fmt::format("group wall_{} id{}\n", w + 1, ids(block.walls[w].atoms));
+    deck << fmt::format("fix wall_{0} wall_{0} wall/gran granular {1} zplane {2} NULL contacts\n", w + 1,
+                        block.walls[w].coefficients, g17(block.walls[w].height));
+  }
+  deck << "fix integrate all nve/sphere\n";
+  deck << fmt::format("timestep {}\n", g17(first.dt));
+  deck << "thermo 0\n";
+  auto gravity_fixes = [&] {
+    for (std::size_t g = 0; g < block.gravities.size(); ++g) {
+      const Vec3 gv = block.gravities[g].gravity;
+      if (gv.norm() == 0.0) continue;
+      const Vec3 dir = gv.normalized();
+      deck << fmt::format("group gravity_{} id{}\n", g + 1, ids(block.gravities[g].atoms));
+      deck << fmt::format("fix gravity_{0} gravity_{0} gravity {1} vector {2} {3} {4}\n", g + 1, g17(gv.norm()),
+                          g17(dir.x()), g17(dir.y()), g17(dir.z()));
+    }
+  };
+  auto launch = [&] {
+    for (const AtomRef& a : block.atoms) {
+      const BodySpec& body = group[a.case_index].bodies[a.body];
+      deck << fmt::format("set atom {} vx {} vy {} vz {} omega {} {} {}\n", a.id, g17(body.velocity.x()),
+                          g17(body.velocity.y()), g17(body.velocity.z()), g17(body.angular_velocity.x()),
+                          g17(body.angular_velocity.y()), g17(body.angular_velocity.z()));
+    }
+  };
+  const long settle_steps = std::lround(first.settle_time / first.dt);
+  const long steps = std::lround(first.duration / first.dt);
+  const long gravity_steps = first.gravity_start > 0.0 ? std::min(steps, std::lround(first.gravity_start / first.dt)) : 0;
+  if (first.gravity_start <= 0.0) gravity_fixes();
+  if (settle_steps > 0) {
+    deck << "# settle at rest, then launch at t = 0\n";
+    deck << fmt::format("run {}\n", settle_steps);
+    deck << "reset_timestep 0\n";
+  }
+  launch();
+  deck << fmt::format("dump atoms all custom {} atoms_{}.dump {}\n", first.record_every, b, atom_columns(block));
+  deck << "dump_modify atoms format float %.12g sort id\n";
+  if (block.has_pairs) {
+    // Sphere pairs: atom ids and the force on the first atom (compute pair/local, same neighbour loop).
+    deck << "compute pair_atoms all property/local patom1 patom2\n";
+    deck << "compute pair_force all pair/local dist fx fy fz\n";
+    deck << fmt::format("dump pairs all local {} pairs_{}.dump c_pair_atoms[1] c_pair_atoms[2] c_pair_force[1] "
+                        "c_pair_force[2] c_pair_force[3] c_pair_force[4]\n",
+                        first.record_every, b);
+    deck << "dump_modify pairs format float %.12g\n";
+  }
+  if (gravity_steps > 0) {
+    deck << "# gravity switched on at gravity_start after the launch\n";
+    deck << fmt::format("run {}\n", gravity_steps);
+    gravity_fixes();
+    deck << fmt::format("run {}\n", steps - gravity_steps);
+  } else {
+    deck << fmt::format("run {}\n", steps);
+  }
+}
+
+}  // namespace
+
+const char* to_string(Mapping m) { return m == Mapping::workaround ? "workaround" : "naive"; }
+
+std::string unavailable_reason(const Case& c) {
+  if (c.model == NormalModel::flores)
+    return "LAMMPS 29Sep2021 pair granular has no Flores hysteretic damping (damping: velocity, mass_velocity, "
+           "viscoelastic, tsuji)";
+  if (c.tangential == TangentialMode::onestep)
+    return "one-step tangential history (Chrono's OneStep) has no counterpart in LAMMPS (linear_nohistory is a "
+           "dashpot only)";
+  for (const auto& [name, m] : c.materials) {
+    if (m.cohesion.model == CohesionModel::constant)
+      return "LAMMPS has no constant cohesion force (its dmt/jkr cohesion grows with the radius and is tied to the "
+             "normal law)";
+    if (m.cohesion.model == CohesionModel::perko) return "LAMMPS has no Perko (van der Waals) cohesion";
+    if (m.cohesion.model == CohesionModel::dmt)
+      return "LAMMPS dmt pull-off is 2 pi gamma R (linear in R), ours C_2 sqrt(R): not mapped";
+  }
+  int plates = 0, spheres = 0;
+  for (const BodySpec& b : c.bodies) {
+    if (b.shape == Shape::box) return "LAMMPS granular has no box particle (spheres only)";
+    if (b.shape == Shape::plate) {
+      ++plates;
+      if (b.normal.normalized() != Vec3::UnitZ())
+        return "this adapter maps plates facing +z only (fix wall/gran zplane)";
+    } else {
+      ++spheres;
+      if (b.motion != Motion::free) return "fixed or prescribed spheres are not mapped by this adapter";
+    }
+  }
+  if (plates > 1) return "this adapter maps one plate per case";
+  if (spheres > 1) {
+    for (const auto& [name, m] : c.materials)
+      if (m.rolling_friction > 0.0 || m.spinning_friction > 0.0)
+        return "rolling/twisting torques between two spheres are not extracted by this adapter";
+  }
+  return "";
+}
+
+std::vector<std::size_t> block_of_cases(const std::vector<Case>& group, Mapping mapping) {
+  const detail::Layout layout = detail::make_layout(group, mapping);
+  std::vector<std::size_t> block(group.size(), 0);
+  for (std::size_t b = 0; b < layout.blocks.size(); ++b)
+    for (std::size_t k : layout.blocks[b].cases) block[k] = b;
+  return block;
+}
+
+std::string make_deck(const std::vector<Case>& group, Mapping mapping) {
+  std::ostringstream deck;
+  if (group.empty()) return "";
+  deck << fmt::format("# demcheck: test \"{}\", model {}, mapping {}, {} case(s); generated, do not edit\n",
+                      group.front().test, to_string(group.front().model), to_string(mapping), group.size());
+  const detail::Layout layout = detail::make_layout(group, mapping);
+  for (std::size_t b = 0; b < layout.blocks.size(); ++b) write_block(deck, group, layout, b, mapping);
+  return deck.str();
+}
+
+}  // namespace demcheck::lammps

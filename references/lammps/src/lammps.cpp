@@ -1,0 +1,175 @@
+// The LAMMPS reference: write the deck of a group, run `lmp` once, read the dumps back.
+#include "demcheck/lammps/lammps.h"
+
+#include <fmt/format.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "demcheck/harness/file_io.h"
+#include "demcheck/harness/subprocess.h"
+#include "layout.h"
+
+namespace demcheck::lammps {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kVersionTimeout = 30.0;  // [s] `lmp -h`
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error("missing output " + p.string());
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool same_run_settings(const Case& a, const Case& b) {
+  return a.dt == b.dt && a.duration == b.duration && a.settle_time == b.settle_time &&
+         a.gravity_start == b.gravity_start && a.record_every == b.record_every;
+}
+
+// What the output shows of LAMMPS's own differences from our model (docs/references/lammps.md).
+std::vector<std::string> case_warnings(const Case& c, Mapping mapping) {
+  std::vector<std::string> w;
+  double restitution = 1.0;
+  for (const auto& [name, m] : c.materials) restitution = std::min(restitution, m.restitution);
+  if (c.coulomb_reset == CoulombReset::spring && restitution < 1.0)
+    w.push_back("LAMMPS resets the tangential spring so that spring plus dashpot give the Coulomb force "
+                "(CoulombReset::spring_and_dashpot), not the spring alone as this case asks");
+  if (mapping == Mapping::naive && c.model == NormalModel::hertz)
+    w.push_back("naive mapping: damping tsuji with e itself, hertz/material wall (E* = E/(2(1-nu))), mindlin NULL");
+  return w;
+}
+
+std::vector<RunOutput> run_group(const std::vector<Case>& group, const ReferenceContext& context, Mapping mapping) {
+  std::vector<RunOutput> out(group.size());
+  std::vector<Case> runnable;
+  std::vector<std::size_t> runnable_index;
+  for (std::size_t k = 0; k < group.size(); ++k) {
+    const std::string reason = unavailable_reason(group[k]);
+    if (!reason.empty()) {
+      out[k].status = "unavailable";
+      out[k].log = reason;
+    } else {
+      runnable.push_back(group[k]);
+      runnable_index.push_back(k);
+    }
+  }
+  if (runnable.empty()) return out;
+  auto fail_all = [&](const std::string& why) {
+    for (std::size_t k : runnable_index) {
+      out[k].status = "failed";
+      out[k].log = why;
+    }
+    return out;
+  };
+  const std::string program = lmp_program();
+  if (find_in_path(program).empty()) {
+    for (std::size_t k : runnable_index) {
+      out[k].status = "unavailable";
+      out[k].log = program + " not found in PATH";
+    }
+    return out;
+  }
+  for (const Case& c : runnable)
+    if (!same_run_settings(c, runnable.front()))
+      return fail_all("the cases of one group differ in dt, duration, settle_time, gravity_start or record_every");
+
+  const fs::path dir = context.work_dir;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const fs::path input = dir / "in.lammps";
+  const fs::path lammps_log = dir / "log.lammps";
+  const fs::path screen = dir / "lmp.out";
+  std::string deck;
+  try {
+    deck = make_deck(runnable, mapping);
+    write_file_atomically(input.string(), deck);
+  } catch (const std::exception& e) {
+    return fail_all(fmt::format("cannot write the deck {}: {}", input.string(), e.what()));
+  }
+  const ProcessResult r = run_process({program, "-in", "in.lammps", "-log", "log.lammps", "-screen", "none"},
+                                      dir.string(), screen.string(), context.timeout_seconds, {"OMP_NUM_THREADS=1"});
+  const std::string files = fmt::format("; input: {}; LAMMPS log: {}", input.string(), lammps_log.string());
+  if (!r.started || r.timed_out || r.exit_code != 0) return fail_all(describe_failure(r, program) + files);
+
+  const std::vector<std::size_t> block = block_of_cases(runnable, mapping);
+  const detail::Layout layout = detail::make_layout(runnable, mapping);
+  std::vector<std::vector<DumpFrame>> frames(layout.blocks.size());
+  try {
+    for (std::size_t b = 0; b < layout.blocks.size(); ++b) {
+      frames[b] = parse_atom_dump(read_text(dir / fmt::format("atoms_{}.dump", b)));
+      if (layout.blocks[b].has_pairs) parse_pair_dump(read_text(dir / fmt::format("pairs_{}.dump", b)), frames[b]);
+      if (frames[b].size() < 2) throw std::runtime_error(fmt::format("atoms_{}.dump has fewer than 2 frames", b));
+    }
+  } catch (const std::exception& e) {
+    return fail_all(fmt::format("unreadable LAMMPS output in {}: {}{}", dir.string(), e.what(), files));
+  }
+  const double share = r.wall_seconds / static_cast<double>(runnable.size());
+  for (std::size_t n = 0; n < runnable.size(); ++n) {
+    RunOutput& o = out[runnable_index[n]];
+    try {
+      o.trajectory = to_trajectory(runnable, n, mapping, frames[block[n]]);
+      o.status = "ok";
+      o.log = files.substr(2);
+      o.warnings = case_warnings(runnable[n], mapping);
+    } catch (const std::exception& e) {
+      o.status = "failed";
+      o.log = fmt::format("cannot read case {} from the dumps in {}: {}{}", runnable[n].label, dir.string(), e.what(),
+                          files);
+    }
+    o.wall_seconds = share;
+  }
+  return out;
+}
+
+std::string version() {
+  const std::string program = lmp_program();
+  if (find_in_path(program).empty()) return program + " not found in PATH";
+  const fs::path dir = fs::temp_directory_path() / fmt::format("demcheck-lmp-version-{}", ::getpid());
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const fs::path log = dir / "help.txt";
+  const ProcessResult r = run_process({program, "-h"}, dir.string(), log.string(), kVersionTimeout);
+  std::string line, found = "unknown LAMMPS version";
+  std::ifstream in(log);
+  while (std::getline(in, line))
+    if (line.find("Large-scale Atomic/Molecular") != std::string::npos) {
+      const auto dash = line.find(" - ");
+      found = "LAMMPS " + (dash == std::string::npos ? line : line.substr(dash + 3));
+      break;
+    }
+  fs::remove_all(dir, ec);
+  return r.started ? found : program + " could not be started";
+}
+
+}  // namespace
+
+std::string lmp_program() {
+  const char* env = std::getenv("DEMCHECK_LMP");
+  return env != nullptr && *env != '\0' ? std::string(env) : std::string("lmp");
+}
+
+ReferenceCode reference_code(Mapping mapping) {
+  ReferenceCode code;
+  code.name = "lammps";
+  code.description = mapping == Mapping::workaround
+                         ? "LAMMPS pair/wall granular, mapped with explicit wall stiffnesses and an e-honouring Tsuji "
+                           "coefficient"
+                         : "LAMMPS pair/wall granular as a user trusting its defaults writes it";
+  code.run_group = [mapping](const std::vector<Case>& group, const ReferenceContext& context) {
+    return run_group(group, context, mapping);
+  };
+  code.version = [] { return version(); };
+  return code;
+}
+
+}  // namespace demcheck::lammps

@@ -1,0 +1,102 @@
+#include "layout.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mapping.h"
+
+namespace demcheck::lammps::detail {
+
+namespace {
+
+// Cases of a block are this far apart beyond the largest distance a body travels.
+constexpr double kCaseClearance = 10.0;  // [m]
+
+int plate_of(const Case& c) {
+  for (std::size_t k = 0; k < c.bodies.size(); ++k)
+    if (c.bodies[k].shape == Shape::plate) return static_cast<int>(k);
+  return -1;
+}
+
+// Largest extent of a case along y over its run: positions plus the distance at its top speed.
+double reach(const Case& c) {
+  double r = 0.0;
+  for (const BodySpec& b : c.bodies) {
+    if (b.shape == Shape::plate) continue;
+    r = std::max(r, std::abs(b.position.y()) + b.radius + b.velocity.norm() * c.duration);
+  }
+  return r;
+}
+
+}  // namespace
+
+Vec3 case_offset(double spacing, std::size_t slot) { return Vec3(0.0, spacing * static_cast<double>(slot), 0.0); }
+
+Layout make_layout(const std::vector<Case>& group, Mapping mapping) {
+  Layout layout;
+  for (const Case& c : group) layout.spacing = std::max(layout.spacing, 2.0 * reach(c));
+  layout.spacing += kCaseClearance;
+  Block block;
+  auto flush = [&] {
+    if (!block.cases.empty()) layout.blocks.push_back(std::move(block));
+    block = Block{};
+  };
+  for (std::size_t k = 0; k < group.size(); ++k) {
+    const Case& c = group[k];
+    const int plate = plate_of(c);
+    // The wall and gravity fixes this case needs; a new block once the groups would run out.
+    std::vector<std::string> wall_texts;
+    for (const BodySpec& b : c.bodies)
+      if (b.shape == Shape::sphere && plate >= 0)
+        wall_texts.push_back(contact_coefficients(c, b, c.bodies[plate], true, mapping));
+    auto count_groups = [&](const Block& bl) {
+      std::size_t walls = bl.walls.size(), gravities = bl.gravities.size();
+      for (const std::string& t : wall_texts)
+        if (std::none_of(bl.walls.begin(), bl.walls.end(), [&](const WallFix& w) {
+              return w.coefficients == t && w.height == c.bodies[plate].position.z();
+            }))
+          ++walls;
+      if (std::none_of(bl.gravities.begin(), bl.gravities.end(), [&](const GravityFix& g) { return g.gravity == c.gravity; }))
+        ++gravities;
+      return walls + gravities;
+    };
+    if (!block.cases.empty() && count_groups(block) > static_cast<std::size_t>(kMaxGroupsPerBlock)) flush();
+    const std::size_t slot = block.cases.size();
+    block.cases.push_back(k);
+    std::size_t gravity_index = 0;
+    while (gravity_index < block.gravities.size() && block.gravities[gravity_index].gravity != c.gravity) ++gravity_index;
+    if (gravity_index == block.gravities.size()) block.gravities.push_back({c.gravity, {}});
+    int spheres = 0;
+    std::size_t wall_text = 0;
+    for (std::size_t b = 0; b < c.bodies.size(); ++b) {
+      if (c.bodies[b].shape != Shape::sphere) continue;
+      ++spheres;
+      AtomRef atom;
+      atom.id = static_cast<int>(block.atoms.size()) + 1;
+      atom.type = atom.id;  // one type per sphere: pair coefficients per body pair
+      atom.case_index = k;
+      atom.body = static_cast<int>(b);
+      block.atoms.push_back(atom);
+      block.gravities[gravity_index].atoms.push_back(atom.id);
+      int wall = -1;
+      if (plate >= 0) {
+        const std::string& text = wall_texts[wall_text++];
+        const double height = c.bodies[plate].position.z();
+        for (std::size_t w = 0; w < block.walls.size(); ++w)
+          if (block.walls[w].coefficients == text && block.walls[w].height == height) wall = static_cast<int>(w);
+        if (wall < 0) {
+          block.walls.push_back({text, height, {}});
+          wall = static_cast<int>(block.walls.size()) - 1;
+        }
+        block.walls[static_cast<std::size_t>(wall)].atoms.push_back(atom.id);
+      }
+      block.wall_of_atom.push_back(wall);
+    }
+    if (spheres > 1) block.has_pairs = true;
+    (void)slot;
+  }
+  flush();
+  return layout;
+}
+
+}  // namespace demcheck::lammps::detail

@@ -1,0 +1,44 @@
+// How a group of cases is laid out in one deck: blocks of cases (one LAMMPS simulation each, separated
+// by `clear`, at most kMaxGroupsPerBlock LAMMPS groups), the atoms of each block, and which wall fix
+// and gravity fix each atom belongs to. Cases of a block sit case_spacing() apart along y.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "demcheck/lammps/lammps.h"
+
+namespace demcheck::lammps::detail {
+
+// LAMMPS allows 32 groups, "all" included; keep a margin for the integration group.
+constexpr int kMaxGroupsPerBlock = 28;
+
+struct WallFix {
+  std::string coefficients;  // after `wall/gran granular`
+  double height = 0.0;       // zplane lo
+  std::vector<int> atoms;
+};
+struct GravityFix {
+  Vec3 gravity = Vec3::Zero();
+  std::vector<int> atoms;
+};
+struct Block {
+  std::vector<std::size_t> cases;  // indices into the group
+  std::vector<AtomRef> atoms;      // id order; AtomRef::case_index indexes the group
+  std::vector<WallFix> walls;
+  std::vector<GravityFix> gravities;
+  std::vector<int> wall_of_atom;   // index into walls per atom (id - 1), -1 = none
+  bool has_pairs = false;          // a case with two spheres: dump the pair forces
+};
+
+struct Layout {
+  std::vector<Block> blocks;
+  double spacing = 0.0;
+};
+
+Layout make_layout(const std::vector<Case>& group, Mapping mapping);
+
+// The offset of case position `slot` within its block.
+Vec3 case_offset(double spacing, std::size_t slot);
+
+}  // namespace demcheck::lammps::detail

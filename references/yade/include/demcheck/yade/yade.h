@@ -1,0 +1,47 @@
+// YADE (Debian's `yade` 2023.02a) as a reference code: one Python script per group of cases, run
+// headless in one process (`yade -j1 -n -x script.py`), its binary output read back into Trajectories.
+// What maps to which YADE law, and the traps met on the way, are in docs/references/yade.md.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "demcheck/harness/case.h"
+#include "demcheck/harness/reference.h"
+#include "demcheck/harness/trajectory.h"
+
+namespace demcheck::yade {
+
+// The YADE counterpart of one case: the law, per-body materials and per-pair values, or the reason
+// why YADE has none ("unavailable").
+struct CaseMapping {
+  bool available = false;
+  std::string reason;                 // when unavailable
+  std::string law;                    // "mindlin" | "viscel" | "cohfrict"
+  nlohmann::json spec;                // the case as the script's driver reads it
+  std::vector<std::string> warnings;  // known, documented divergences of the chosen law
+};
+
+CaseMapping map_case(const Case& c);
+
+// The script for a group: the mapped cases (unavailable ones are left out), batched into as few
+// scenes as possible (cases far apart in one scene), then the fixed driver. Writes trajectories.bin.
+std::string make_script(const std::vector<Case>& group);
+
+// Reads the driver's output (little-endian float64 records, see driver.cpp) into one Trajectory per
+// case of the group. `error` is empty on success; `present[k]` says whether case k had any frame.
+struct ParsedOutput {
+  std::vector<Trajectory> trajectories;
+  std::vector<bool> present;
+  std::string error;
+};
+ParsedOutput parse_output(const std::string& bytes, const std::vector<Case>& group);
+
+// Frames a case must have: every record_every steps from 0 to the last step, plus the last step.
+std::size_t expected_frames(const Case& c);
+
+ReferenceCode reference_code();
+
+}  // namespace demcheck::yade

@@ -1,0 +1,241 @@
+// The LAMMPS reference: deck generation (golden file), the dump parser (a captured dump), the
+// Tsuji-coefficient inversion, failure handling with fake `lmp` binaries, and one short run of the
+// real `lmp` against the closed form e' = e.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "../../references/lammps/src/mapping.h"
+#include "demcheck/harness/observables.h"
+#include "demcheck/harness/runner.h"
+#include "demcheck/harness/scenario.h"
+#include "demcheck/lammps/lammps.h"
+
+namespace demcheck::lammps {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+// Compares with tests/data/lammps/<name>, or rewrites it when DEMCHECK_REGENERATE_GOLDEN=1.
+void expect_golden(const std::string& name, const std::string& actual) {
+  const fs::path path = fs::path(DEMCHECK_TEST_DATA) / "lammps" / name;
+  const char* regenerate = std::getenv("DEMCHECK_REGENERATE_GOLDEN");
+  if (regenerate != nullptr && std::string(regenerate) == "1") {
+    write_text(path, actual);
+    return;
+  }
+  ASSERT_TRUE(fs::exists(path)) << path << " missing: run with DEMCHECK_REGENERATE_GOLDEN=1";
+  EXPECT_EQ(read_text(path), actual) << "differs from " << path << " (DEMCHECK_REGENERATE_GOLDEN=1 rewrites it)";
+}
+
+Scenario scenario(const std::string& file) { return load_scenario(std::string(DEMCHECK_SCENARIO_DIR) + "/" + file); }
+
+// The cases of one model of a scenario, optionally only those whose label is in `labels`.
+std::vector<Case> group_of(const Scenario& s, NormalModel model, const std::vector<std::string>& labels = {}) {
+  std::vector<Case> g;
+  for (const Case& c : s.cases)
+    if (c.model == model && (labels.empty() || std::find(labels.begin(), labels.end(), c.label) != labels.end()))
+      g.push_back(c);
+  return g;
+}
+
+// A temp folder of this test's own.
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("demcheck-lammps-test-" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// Sets DEMCHECK_LMP for the scope of a test.
+struct LmpOverride {
+  explicit LmpOverride(const std::string& program) { ::setenv("DEMCHECK_LMP", program.c_str(), 1); }
+  ~LmpOverride() { ::unsetenv("DEMCHECK_LMP"); }
+};
+
+fs::path fake_lmp(const fs::path& dir, const std::string& body) {
+  const fs::path p = dir / "fake-lmp";
+  write_text(p, "#!/bin/sh\n" + body + "\n");
+  fs::permissions(p, fs::perms::owner_all);
+  return p;
+}
+
+bool real_lmp_available() { return std::getenv("DEMCHECK_LMP") == nullptr && !lmp_program().empty() && std::system("command -v lmp > /dev/null 2>&1") == 0; }
+
+TEST(LammpsTsuji, CoefficientMakesThePolynomialHonourE) {
+  // alpha(e) = sqrt(5)(-ln e)/sqrt(pi^2 + ln^2 e): at e = 0.5, sqrt(5) 0.693147 / sqrt(9.869604 + 0.480453)
+  // = 1.549920 / 3.217151 = 0.481769.
+  EXPECT_NEAR(detail::hertz_alpha(0.5), 0.481769, 1e-6);
+  // The bisection solves the polynomial to round-off.
+  for (double e : {0.0, 0.01, 0.1, 0.3, 0.5, 0.9, 0.99, 1.0})
+    EXPECT_NEAR(detail::tsuji_polynomial(detail::tsuji_coefficient(e)), detail::hertz_alpha(e), 1e-12) << e;
+  // Small e needs a negative argument (SPEC 10); e = 1 needs one above 1 (the fit leaves 3e-4 at 1).
+  EXPECT_LT(detail::tsuji_coefficient(0.01), 0.0);
+  EXPECT_GT(detail::tsuji_coefficient(1.0), 1.0);
+  // The polynomial decreases monotonically over the bisection bracket [-0.5, 1.1].
+  for (double x = -0.5; x < 1.1 - 1e-3; x += 1e-3) EXPECT_GT(detail::tsuji_polynomial(x), detail::tsuji_polynomial(x + 1e-3)) << x;
+}
+
+TEST(LammpsMapping, UnavailableCasesSayWhy) {
+  EXPECT_NE(unavailable_reason(scenario("3_normal_impact.toml").cases.back()), "");  // flores comes last
+  EXPECT_NE(unavailable_reason(group_of(scenario("5_sliding.toml"), NormalModel::hooke).front()).find("box"),
+            std::string::npos);
+  EXPECT_NE(unavailable_reason(group_of(scenario("2_cohesion.toml"), NormalModel::hooke).front()).find("cohesion"),
+            std::string::npos);
+  EXPECT_EQ(unavailable_reason(group_of(scenario("6_rolling.toml"), NormalModel::hertz).front()), "");
+}
+
+TEST(LammpsDeck, MatchesGoldenFiles) {
+  const Scenario impact = scenario("3_normal_impact.toml");
+  expect_golden("normal_impact_hooke.in", make_deck(group_of(impact, NormalModel::hooke, {"e=0.500", "e=0.900"}),
+                                                    Mapping::workaround));
+  const Scenario spin = scenario("7_spinning.toml");
+  expect_golden("spinning_hertz.in", make_deck(group_of(spin, NormalModel::hertz), Mapping::workaround));
+  expect_golden("spinning_hertz_naive.in", make_deck(group_of(spin, NormalModel::hertz), Mapping::naive));
+}
+
+TEST(LammpsDump, ParsesCapturedDumps) {
+  // Captured from `lmp` running tests/data/lammps/normal_impact_hooke.in (first frames, both dumps).
+  const fs::path dir = fs::path(DEMCHECK_TEST_DATA) / "lammps";
+  std::vector<DumpFrame> frames = parse_atom_dump(read_text(dir / "captured_atoms.dump"));
+  parse_pair_dump(read_text(dir / "captured_pairs.dump"), frames);
+  ASSERT_GE(frames.size(), 3u);
+  EXPECT_EQ(frames[0].step, 0);
+  ASSERT_EQ(frames[0].atoms.size(), 4u);
+  EXPECT_EQ(frames[0].atoms[1].id, 2);
+  EXPECT_DOUBLE_EQ(frames[0].atoms[0].velocity.z(), 1.0);
+  EXPECT_DOUBLE_EQ(frames[0].atoms[1].velocity.z(), -1.0);
+  // The two cases of the deck sit case_spacing apart along y.
+  EXPECT_GT(frames[0].atoms[2].position.y() - frames[0].atoms[0].position.y(), 10.0);
+  // A frame in contact lists each case's pair once; the force on atom 1 pushes it down (-z).
+  const DumpFrame& last = frames.back();
+  ASSERT_EQ(last.pairs.size(), 2u);
+  EXPECT_EQ(last.pairs[0].atom_1 + last.pairs[0].atom_2, 3);
+  EXPECT_LT(last.pairs[0].force_on_1.z(), 0.0);
+  EXPECT_LT(last.pairs[0].distance, 1.0);
+  EXPECT_THROW(parse_atom_dump("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\n"), std::runtime_error);
+}
+
+TEST(LammpsRun, MissingBinaryIsUnavailable) {
+  LmpOverride lmp("demcheck-no-such-lmp-binary");
+  const std::vector<Case> g = group_of(scenario("3_normal_impact.toml"), NormalModel::hooke, {"e=0.500"});
+  const auto out = reference_code(Mapping::workaround).run_group(g, {temp_dir("missing").string(), 10.0});
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].status, "unavailable");
+  EXPECT_EQ(out[0].log, "demcheck-no-such-lmp-binary not found in PATH");
+}
+
+TEST(LammpsRun, NonZeroExitFailsWithLogPaths) {
+  const fs::path dir = temp_dir("exit1");
+  LmpOverride lmp(fake_lmp(dir, "echo broken; exit 1").string());
+  const std::vector<Case> g = group_of(scenario("3_normal_impact.toml"), NormalModel::hooke, {"e=0.500"});
+  const auto out = reference_code(Mapping::workaround).run_group(g, {(dir / "work").string(), 10.0});
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].status, "failed");
+  EXPECT_NE(out[0].log.find("exited with code 1"), std::string::npos) << out[0].log;
+  EXPECT_NE(out[0].log.find((dir / "work" / "lmp.out").string()), std::string::npos) << out[0].log;
+  EXPECT_NE(out[0].log.find((dir / "work" / "in.lammps").string()), std::string::npos) << out[0].log;
+  EXPECT_TRUE(fs::exists(dir / "work" / "in.lammps"));
+}
+
+TEST(LammpsRun, HangTimesOut) {
+  const fs::path dir = temp_dir("hang");
+  LmpOverride lmp(fake_lmp(dir, "sleep 60").string());
+  const std::vector<Case> g = group_of(scenario("3_normal_impact.toml"), NormalModel::hooke, {"e=0.500"});
+  const auto start = std::chrono::steady_clock::now();
+  const auto out = reference_code(Mapping::workaround).run_group(g, {(dir / "work").string(), 1.0});
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].status, "failed");
+  EXPECT_NE(out[0].log.find("timed out"), std::string::npos) << out[0].log;
+}
+
+TEST(LammpsRun, FakeBinaryWithoutDumpsFailsUnreadable) {
+  const fs::path dir = temp_dir("nodump");
+  LmpOverride lmp(fake_lmp(dir, "exit 0").string());
+  const std::vector<Case> g = group_of(scenario("3_normal_impact.toml"), NormalModel::hooke, {"e=0.500"});
+  const auto out = reference_code(Mapping::workaround).run_group(g, {(dir / "work").string(), 10.0});
+  EXPECT_EQ(out[0].status, "failed");
+  EXPECT_NE(out[0].log.find("atoms_0.dump"), std::string::npos) << out[0].log;
+}
+
+// End to end: the e = 0.5 Hooke head-on impact through the real lmp with a coarse dt of 1e-4 s
+// (t_c = 0.0306 s here, so ~300 steps per contact). Hooke with `damping velocity` and the exact g_n
+// is the linear oscillator the closed form describes; velocity Verlet at dt = t_c/300 keeps e' within
+// 2.6e-3 of e, the integrator's error at that ratio: our solver gives the same e' (0.502552) at this
+// dt, measured. So e' is asserted against 0.5 within 3e-3 and against our solver within 1e-5 (the
+// two codes integrate the same equations with the same velocity-Verlet steps).
+TEST(LammpsRun, RealLmpHonoursRestitutionForHooke) {
+  if (!real_lmp_available()) GTEST_SKIP() << "lmp not in PATH";
+  std::vector<Case> g = group_of(scenario("3_normal_impact.toml"), NormalModel::hooke, {"e=0.500"});
+  ASSERT_EQ(g.size(), 1u);
+  g[0].dt = 1e-4;
+  g[0].duration = 0.06;
+  const auto out = reference_code(Mapping::workaround).run_group(g, {temp_dir("e2e").string(), 60.0});
+  ASSERT_EQ(out[0].status, "ok") << out[0].log;
+  const Observables o = extract_observables(g[0], out[0].trajectory);
+  EXPECT_NEAR(o.values.at("e_out"), 0.5, 3e-3);
+  const Observables ours = extract_observables(g[0], run_solver(g[0]).trajectory);
+  EXPECT_NEAR(o.values.at("e_out"), ours.values.at("e_out"), 1e-5);
+}
+
+// Measurement over whole scenarios (slow; run with --gtest_also_run_disabled_tests): prints the
+// observables for the report in docs/references/lammps.md.
+TEST(LammpsMeasure, DISABLED_Scenarios) {
+  const char* files[] = {"1_stack.toml", "3_normal_impact.toml", "4_oblique_impact.toml", "6_rolling.toml", "7_spinning.toml"};
+  const char* only = std::getenv("DEMCHECK_LAMMPS_MEASURE");  // one scenario file, or all
+  for (const char* file : files) {
+    if (only != nullptr && std::string(only) != file) continue;
+    const Scenario s = scenario(file);
+    for (NormalModel model : {NormalModel::hooke, NormalModel::hertz}) {
+      for (Mapping mapping : {Mapping::workaround, Mapping::naive}) {
+        const std::vector<Case> g = group_of(s, model);
+        const auto start = std::chrono::steady_clock::now();
+        const auto out = reference_code(mapping).run_group(
+            g, {temp_dir(std::string(file) + to_string(model) + to_string(mapping)).string(), 300.0});
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::cout << "== " << file << " " << to_string(model) << " " << to_string(mapping) << " wall " << wall << " s\n";
+        double max_err = 0.0;
+        for (std::size_t k = 0; k < g.size(); ++k) {
+          if (out[k].status != "ok") {
+            std::cout << g[k].label << " " << out[k].status << " " << out[k].log << "\n";
+            continue;
+          }
+          const Observables o = extract_observables(g[k], out[k].trajectory);
+          if (g[k].kind == TestKind::normal_impact) {
+            max_err = std::max(max_err, std::abs(o.values.at("e_out") - g[k].sweep_value));
+            continue;
+          }
+          if (g[k].kind == TestKind::oblique_impact && g[k].sweep_value < 60.0 && std::fmod(g[k].sweep_value, 10.0) != 0.0)
+            continue;
+          std::cout << g[k].label;
+          for (const auto& [name, v] : o.values) std::cout << " " << name << "=" << v;
+          std::cout << "\n";
+        }
+        if (s.kind == TestKind::normal_impact) std::cout << "max |e'-e| = " << max_err << "\n";
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace demcheck::lammps
