@@ -85,7 +85,12 @@ bool keeps_trajectory(const Case& c) {
 }
 
 std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& scenarios, const MatrixOptions& options) {
-  const std::vector<ReferenceCode> references = options.solver_only ? std::vector<ReferenceCode>{} : reference_codes();
+  std::vector<ReferenceCode> references;
+  if (!options.solver_only)
+    for (ReferenceCode& code : reference_codes())
+      if (options.codes.empty() ||
+          std::find(options.codes.begin(), options.codes.end(), code.name) != options.codes.end())
+        references.push_back(std::move(code));
   std::vector<std::vector<CodeResults>> matrix(scenarios.size());
   std::vector<std::function<void()>> jobs;
   std::mutex time_lock;

@@ -114,6 +114,7 @@ struct VerifyOptions {
   int threads = 1;
   bool require_all = false;
   bool solver_only = false;
+  std::vector<std::string> codes;
   double timeout_seconds = 300.0;
 };
 
@@ -151,6 +152,7 @@ int verify_command(const VerifyOptions& options) {
   matrix_options.work_dir = (std::filesystem::path(options.out_dir) / "work").string();
   matrix_options.timeout_seconds = options.timeout_seconds;
   matrix_options.solver_only = options.solver_only;
+  matrix_options.codes = options.codes;
   const std::vector<std::vector<CodeResults>> matrix = run_matrix(scenarios, matrix_options);
 
   std::vector<Row> rows;
@@ -224,6 +226,8 @@ int main(int argc, char** argv) {
   verify->add_flag("--require-all", verify_options.require_all,
                    "fail if a reference code (lmp, yade) is not installed, instead of reporting it unavailable");
   verify->add_flag("--solver-only", verify_options.solver_only, "run the solver and the closed forms only");
+  verify->add_option("--codes", verify_options.codes, "run only these reference codes (lammps, yade, bullet)")
+      ->delimiter(',');
   verify->add_option("--timeout", verify_options.timeout_seconds, "seconds per reference process (default 300)")
       ->check(CLI::PositiveNumber);
 

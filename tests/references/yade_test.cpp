@@ -50,12 +50,12 @@ void expect_golden(const std::string& name, const std::string& actual) {
   EXPECT_TRUE(read_file(path) == actual) << path << " differs from the generated text";
 }
 
-// A small group: the Hertz head-on impact of test 3 at e = 0 and e = 0.5 (two scenes: betan, en).
+// A small group: the Hertz head-on impact of test 3 at e = 0.5 and e = 1 (two scenes: damped, undamped).
 std::vector<Case> small_impact_group(double dt) {
   const Scenario s = load_scenario(std::string(DEMCHECK_SCENARIO_DIR) + "/3_normal_impact.toml");
   std::vector<Case> group;
   for (const Case& c : s.cases)
-    if (c.model == NormalModel::hertz && (c.label == "e=0.000" || c.label == "e=0.500")) group.push_back(c);
+    if (c.model == NormalModel::hertz && (c.label == "e=0.500" || c.label == "e=1.000")) group.push_back(c);
   for (Case& c : group) {
     c.dt = dt;
     c.duration = 0.03;  // 2.5 ms of approach, ~20 ms of contact
@@ -171,7 +171,7 @@ TEST(Yade, EndToEndHertzRestitution) {
   // dt = 1e-4 s (10x the paper's): ~200 steps per contact. Only e = 0.5: at this coarse step YADE's
   // damping is unstable for the e = 0 floor en = 1e-6 (e' = 6.9; at dt = 1e-5 it gives 9e-7).
   std::vector<Case> group = small_impact_group(1e-4);
-  group.erase(group.begin());
+  group.pop_back();
   ASSERT_EQ(group.front().label, "e=0.500");
   const std::vector<RunOutput> runs =
       yade::reference_code().run_group(group, {scratch("e2e").string(), 120.0});
@@ -210,9 +210,12 @@ TEST(Yade, DISABLED_MeasureAll) {
         }
         const Observables o = extract_observables(group[k], runs[k].trajectory);
         if (s.kind == TestKind::normal_impact) {
-          worst = std::max(worst, std::abs(o.values.at("e_out") - group[k].sweep_value));
+          const double error = std::abs(o.values.at("e_out") - group[k].sweep_value);
+          if (error > 1e-3) std::cout << "  " << group[k].label << ": e' = " << o.values.at("e_out") << "\n";
+          worst = std::max(worst, error);
           continue;
         }
+        if (s.kind == TestKind::oblique_impact && std::fmod(group[k].sweep_value, 5.0) != 0.0) continue;
         std::cout << "  " << group[k].label << ":";
         for (const auto& [name, value] : o.values) std::cout << " " << name << "=" << value;
         std::cout << "\n";

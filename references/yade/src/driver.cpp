@@ -19,6 +19,9 @@ from yade import *
 
 OUT = open(OUTPUT_FILE, 'wb')
 
+# per-pair settings are checked at every step for this many steps after the start
+FIRST_CHECKED_STEPS = 10
+
 def v3(x): return Vector3(x[0], x[1], x[2])
 
 def make_plate(b, mat, extent, sc):
@@ -145,8 +148,6 @@ def run_scene(entry):
 
     def rec():
         n = O.iter - state['launch']
-        if gstart >= 0 and n == gstart:
-            newton.gravity = gravity
         if n % every and n != steps:
             return
         per_case = contacts_by_case(False)
@@ -195,7 +196,13 @@ def run_scene(entry):
     if sc['settle_steps'] > 0:
         if gstart < 0: newton.gravity = gravity
         newton.damping = sc['settle_damping']
-        O.run(sc['settle_steps'], True)
+        # new contacts of bodies at rest appear in the first steps: check those at every step
+        first = min(sc['settle_steps'], FIRST_CHECKED_STEPS)
+        O.run(first, True)
+        if needs_config:
+            loop[-1] = PyRunner(iterPeriod=every, initRun=True, command='CFG()')
+            O.engines = loop + [newton]
+        O.run(sc['settle_steps'] - first, True)
         newton.damping = 0.0
         for k, c in enumerate(cases):
             for bi, b in enumerate(c['bodies']):
@@ -209,10 +216,26 @@ def run_scene(entry):
                     states[k][bi].vel = v3(b['velocity']); states[k][bi].angVel = v3(b['angular_velocity'])
     if gstart == 0: newton.gravity = gravity
     state['launch'] = O.iter
-    # the recorder sits between the contact loop and the integrator: a frame's positions and forces
-    # belong to the same step
-    O.engines = loop + [PyRunner(iterPeriod=1, initRun=True, command='REC()'), newton]
-    O.run(steps + 1, True)
+    # The recorder sits between the contact loop and the integrator, so a frame's positions and
+    # forces belong to the same step. A PyRunner call costs ~70 us, so it fires every record_every
+    # steps only, and O.run is split where gravity switches on and before an off-period last step.
+    # After the launch, per-pair settings of new contacts are checked every record_every steps too.
+    recorder = PyRunner(iterPeriod=every, initRun=True, command='REC()')
+    if needs_config:
+        loop[-1] = PyRunner(iterPeriod=every, initRun=True, command='CFG()')
+    O.engines = loop + [recorder, newton]
+    last_regular = steps - steps % every
+    stops = sorted(set([x for x in (gstart,) if 0 < x <= last_regular] + [last_regular + 1]))
+    done = 0
+    for stop in stops:
+        O.run(stop - done, True)
+        done = stop
+        if stop == gstart:
+            newton.gravity = gravity
+    if last_regular != steps:
+        O.run(steps - done, True)
+        O.engines = loop + [PyRunner(iterPeriod=1, initRun=True, command='REC()'), newton]
+        O.run(1, True)
 
 for sc in SCENES:
     run_scene(sc)

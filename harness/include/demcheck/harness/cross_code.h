@@ -35,6 +35,7 @@ struct MatrixOptions {
   std::string work_dir;              // reference codes' inputs and logs go below this
   double timeout_seconds = 300.0;
   bool solver_only = false;
+  std::vector<std::string> codes;    // run only these reference codes (by name); empty = all
 };
 
 // Runs every scenario through the solver and every reference code. Independent work (a solver case,
