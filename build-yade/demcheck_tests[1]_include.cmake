@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build-yade/demcheck_tests[1]_tests.cmake")
-  include("/work/main/build-yade/demcheck_tests[1]_tests.cmake")
-else()
-  add_test(demcheck_tests_NOT_BUILT demcheck_tests_NOT_BUILT)
-endif()
