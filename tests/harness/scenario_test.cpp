@@ -457,7 +457,7 @@ TEST(ScenarioErrors, UnknownKey) {
        "you mean radius?"},
       {with_appended("[gravityy]\nmagnitude = 1\n"),
        "bad.toml:27: gravityy: unknown key; expected one of test, run, gravity, materials, bodies, "
-       "observe, sweep, tolerances, notes; did you mean gravity?"},
+       "observe, sweep, tolerances, cross_tolerances, expected_divergences, notes; did you mean gravity?"},
       {edited("dt = 1e-5", "dt = 1e-5\nbanana = 1"),
        "bad.toml:7: run.banana: unknown key; expected one of models, tangential, coulomb_reset, "
        "no_tension, characteristic_velocity, dt, duration, settle_time, record_every"},
