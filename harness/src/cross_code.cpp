@@ -66,10 +66,7 @@ std::vector<ReferenceCode> reference_codes() {
   codes.push_back(yade::reference_code());
   codes.push_back(bullet::reference_code());
   codes[0].missing = codes[1].missing = program_missing(lammps::lmp_program);
-  codes[2].missing = program_missing([] {
-    const char* env = std::getenv("DEMCHECK_YADE");
-    return std::string(env != nullptr && *env != '\0' ? env : "yade");
-  });
+  codes[2].missing = program_missing(yade::yade_program);
   codes[3].missing = [] { return std::string(); };  // linked in process
   return codes;
 }

@@ -1,5 +1,7 @@
 #include "demcheck/harness/results_io.h"
 
+#include "demcheck/harness/file_io.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -20,28 +22,6 @@ const std::vector<std::string> known_statuses = {"pass", "fail", "info", "unavai
 
 bool is_terminal(const std::string& status) {
   return status == "unavailable" || status == "failed";
-}
-
-// Write `content` to PATH.tmp, then rename it over PATH: a reader never sees half a file.
-void write_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot open " + tmp + " for writing");
-    out << content;
-    out.flush();
-    if (!out) {
-      out.close();
-      std::filesystem::remove(tmp);
-      throw std::runtime_error("cannot write " + tmp);
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
-  }
 }
 
 nlohmann::ordered_json number(double x) {
@@ -178,7 +158,7 @@ void write_results_json(const std::vector<Row>& rows, const std::string& path) {
   nlohmann::ordered_json array = nlohmann::ordered_json::array();
   for (const Row& r : rows) array.push_back(ordered_row(r));
   // nlohmann writes doubles with max_digits10 significant digits: they read back bit-identical.
-  write_atomically(path, array.dump(2) + "\n");
+  write_file_atomically(path, array.dump(2) + "\n");
 }
 
 std::vector<Row> read_results_json(const std::string& path) {
@@ -212,7 +192,7 @@ void write_results_md(const std::vector<Row>& rows, const std::string& path,
     }
     md << "\n";
   }
-  write_atomically(path, md.str());
+  write_file_atomically(path, md.str());
 }
 
 }  // namespace demcheck

@@ -18,12 +18,12 @@
 
 namespace demcheck::yade {
 
-namespace {
-
 std::string yade_program() {
   const char* env = std::getenv("DEMCHECK_YADE");
   return env != nullptr && *env != '\0' ? env : "yade";
 }
+
+namespace {
 
 bool executable(const std::string& program) {
   if (program.find('/') != std::string::npos) return ::access(program.c_str(), X_OK) == 0;

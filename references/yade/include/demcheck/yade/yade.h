@@ -44,4 +44,7 @@ std::size_t expected_frames(const Case& c);
 
 ReferenceCode reference_code();
 
+// The program name used: $DEMCHECK_YADE if set and non-empty, else "yade".
+std::string yade_program();
+
 }  // namespace demcheck::yade
