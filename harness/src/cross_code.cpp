@@ -3,13 +3,11 @@
 
 #include <fmt/format.h>
 
-#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <functional>
 #include <limits>
 #include <mutex>
-#include <thread>
 
 #include "demcheck/bullet/bullet.h"
 #include "demcheck/lammps/lammps.h"
@@ -24,18 +22,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string code_label(const CodeResults& c) { return c.variant.empty() ? c.code : c.code + " (" + c.variant + ")"; }
-
-// Runs the jobs on `threads` workers; each job is independent and writes only its own results.
-void run_jobs(std::vector<std::function<void()>>& jobs, int threads) {
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t k = next++; k < jobs.size(); k = next++) jobs[k]();
-  };
-  std::vector<std::thread> pool;
-  const int count = std::max(1, std::min<int>(threads, static_cast<int>(jobs.size())));
-  for (int k = 0; k < count; ++k) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
-}
 
 void finish_case(CaseResult& r, const Case& c) {
   r.source = &c;
@@ -177,7 +163,7 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
       }
     }
   }
-  run_jobs(jobs, options.threads);
+  run_parallel(jobs, options.threads);
   return matrix;
 }
 

@@ -1,6 +1,7 @@
 // Running scenarios and building the divergence table: the only place that compares.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ std::vector<CaseResult> run_cases(const std::vector<Case>& cases, int threads, b
 
 // Writes per case DIR/<model>_<label>/trajectory.csv, contacts.csv and observables.json.
 void write_case_outputs(const CaseResult& result, const std::string& dir);
+
+// Runs independent jobs on `threads` workers (each job writes only its own results, so the outcome
+// does not depend on the thread count).
+void run_parallel(const std::vector<std::function<void()>>& jobs, int threads);
 
 // Default number of worker threads: the machine's core count.
 int default_threads();
