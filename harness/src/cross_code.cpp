@@ -129,7 +129,7 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
           CodeResults& cr = matrix[si][1 + ri];
           ReferenceContext context;
           context.timeout_seconds = options.timeout_seconds;
-          context.work_dir = (std::filesystem::path(options.work_dir) /
+          context.work_dir = (std::filesystem::absolute(options.work_dir) /
                               (cr.variant.empty() ? cr.code : cr.code + "-" + cr.variant) / sc.test /
                               std::filesystem::path(sc.source_file).stem() / to_string(model))
                                  .string();

@@ -23,7 +23,8 @@ constexpr auto kGraceAfterTerm = std::chrono::milliseconds(500);
 }  // namespace
 
 std::string find_in_path(const std::string& program) {
-  if (program.find('/') != std::string::npos) return access(program.c_str(), X_OK) == 0 ? program : "";
+  if (program.find('/') != std::string::npos)  // a path: made absolute, the child runs in another folder
+    return access(program.c_str(), X_OK) == 0 ? std::filesystem::absolute(program).string() : "";
   const char* path = std::getenv("PATH");
   if (path == nullptr) return "";
   std::stringstream dirs(path);
@@ -41,7 +42,10 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
                           const std::string& log_path, double timeout_seconds,
                           const std::vector<std::string>& extra_environment) {
   ProcessResult result;
-  result.log_path = log_path;
+  // Absolute before the child changes into work_dir: a relative log path would otherwise resolve
+  // inside work_dir, fail to open, and leave the child writing to our own stdout.
+  const std::string log_file = std::filesystem::absolute(log_path).string();
+  result.log_path = log_file;
   const std::string binary = find_in_path(argv.at(0));
   if (binary.empty()) return result;
 
@@ -60,12 +64,11 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
   if (pid == 0) {
     setpgid(0, 0);  // its own process group, so a timeout kills its children too
     if (chdir(work_dir.c_str()) != 0) _exit(127);
-    const int log = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (log >= 0) {
-      dup2(log, STDOUT_FILENO);
-      dup2(log, STDERR_FILENO);
-      close(log);
-    }
+    const int log = open(log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (log < 0) _exit(126);  // no log, no run: never write into the caller's output
+    dup2(log, STDOUT_FILENO);
+    dup2(log, STDERR_FILENO);
+    close(log);
     const int devnull = open("/dev/null", O_RDONLY);
     if (devnull >= 0) dup2(devnull, STDIN_FILENO);
     execve(binary.c_str(), args.data(), envp.data());
