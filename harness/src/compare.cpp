@@ -160,8 +160,7 @@ std::vector<Row> compare_with_analytic(const Scenario& s, const CodeResults& cod
 
 std::vector<Row> compare_codes(const Scenario& s, const CodeResults& code, const CodeResults& reference) {
   std::vector<Row> rows;
-  const std::string reference_name =
-      reference.variant.empty() ? reference.code : reference.code + " (" + reference.variant + ")";
+  const std::string reference_name = code_label(reference.code, reference.variant);
   const Against against{reference_name, &s.cross_tolerances};
   for (std::size_t k = 0; k < code.results.size(); ++k) {
     const CaseResult& mine = code.results[k];

@@ -21,7 +21,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string code_label(const CodeResults& c) { return c.variant.empty() ? c.code : c.code + " (" + c.variant + ")"; }
+std::string code_label(const CodeResults& c) { return demcheck::code_label(c.code, c.variant); }
 
 void finish_case(CaseResult& r, const Case& c) {
   r.source = &c;

@@ -126,7 +126,7 @@ std::string codes_table(const std::vector<std::vector<CodeResults>>& matrix, dou
     double seconds = 0.0;
     for (const auto& scenario : matrix) seconds += scenario[k].wall_seconds;
     const CodeResults& c = matrix.front()[k];
-    const std::string name = c.variant.empty() ? c.code : c.code + " (" + c.variant + ")";
+    const std::string name = code_label(c.code, c.variant);
     md += fmt::format("| {} | {} | {:.2f} | {} |\n", name, c.version.empty() ? "-" : c.version, seconds,
                       c.missing.empty() ? c.description : "unavailable: " + c.missing);
   }

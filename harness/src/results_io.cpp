@@ -185,7 +185,7 @@ void write_results_md(const std::vector<Row>& rows, const std::string& path,
     for (const Row& r : rows) {
       if (r.test != t) continue;
       md << "| " << cell(r.case_label) << " | " << cell(r.model) << " | "
-         << cell(r.variant.empty() ? r.code : r.code + " (" + r.variant + ")") << " | "
+         << cell(code_label(r.code, r.variant)) << " | "
          << cell(r.metric) << " | " << cell(r.value) << " | " << cell(r.expected) << " | "
          << cell(r.abs_err) << " | " << cell(r.rel_err) << " | " << tol_cell(r) << " | "
          << cell(r.status) << " | " << cell(r.note) << " |\n";

@@ -26,4 +26,9 @@ struct Row {
                            // "mc/OneStep" (a recorded Chrono run); "" for the code's standard mapping
 };
 
+// How a code is named in tables and in `reference`: "lammps", or "lammps (naive)" for a variant.
+inline std::string code_label(const std::string& code, const std::string& variant) {
+  return variant.empty() ? code : code + " (" + variant + ")";
+}
+
 }  // namespace demcheck

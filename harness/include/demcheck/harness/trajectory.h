@@ -42,12 +42,6 @@ struct Frame {
 struct Trajectory {
   std::vector<std::string> body_names;
   std::vector<Frame> frames;
-
-  int body_index(const std::string& name) const {
-    for (std::size_t k = 0; k < body_names.size(); ++k)
-      if (body_names[k] == name) return static_cast<int>(k);
-    return -1;
-  }
 };
 
 }  // namespace demcheck
