@@ -16,6 +16,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)   # btScalar = double
 
@@ -57,10 +58,13 @@ list(FILTER HARNESS_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(demcheck_harness STATIC ${HARNESS_SOURCES})
 target_include_directories(demcheck_harness PUBLIC harness/include)
 target_link_libraries(demcheck_harness PUBLIC demcheck_common demcheck_analytic demcheck_lammps
-  demcheck_yade demcheck_bullet demcheck_chrono tomlplusplus::tomlplusplus Threads::Threads)
+  demcheck_yade demcheck_bullet demcheck_chrono tomlplusplus::tomlplusplus Threads::Threads
+  SQLite::SQLite3)
 target_compile_definitions(demcheck_harness PUBLIC
   DEMCHECK_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/harness/scenarios"
-  DEMCHECK_CHRONO_DATA="${CMAKE_CURRENT_SOURCE_DIR}/references/chrono/data")
+  DEMCHECK_CHRONO_DATA="${CMAKE_CURRENT_SOURCE_DIR}/references/chrono/data"
+  DEMCHECK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(demcheck_harness PUBLIC DEMCHECK_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/reports/plot.py")
 
 add_executable(demcheck harness/src/main.cpp)
 target_link_libraries(demcheck PRIVATE demcheck_harness CLI11::CLI11)

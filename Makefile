@@ -1,7 +1,8 @@
 # Thin wrapper: `make verify` (the main job) and `make test` (the tests), from a fresh Debian 12 clone.
 # The build (cmake, compilers, libraries) and the reference codes the tests and `make verify` run.
 PACKAGES := cmake g++ make pkg-config libeigen3-dev libtomlplusplus-dev nlohmann-json3-dev \
-            libcli11-dev libfmt-dev libgtest-dev libbullet-dev lammps yade
+            libcli11-dev libfmt-dev libgtest-dev libbullet-dev libsqlite3-dev lammps yade \
+            python3-matplotlib python3-numpy
 BUILD    := build
 JOBS     := $(shell nproc 2>/dev/null || echo 2)
 VERIFY_ARGS ?=

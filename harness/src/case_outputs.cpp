@@ -18,35 +18,38 @@ std::string folder_name(const Case& c) {
   return name;
 }
 
-std::string vec(const Vec3& v) { return fmt::format("{:.17g},{:.17g},{:.17g}", v.x(), v.y(), v.z()); }
+std::string vec(const Vec3& v, int digits) {
+  return fmt::format("{:.{}g},{:.{}g},{:.{}g}", v.x(), digits, v.y(), digits, v.z(), digits);
+}
+
+}  // namespace
 
 // One row per (frame, body): t, body, position, velocity, angular velocity, force, torque.
-std::string bodies_csv(const Trajectory& t) {
+std::string bodies_csv(const Trajectory& t, int digits) {
   std::string out = "t,body,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz\n";
   for (const Frame& f : t.frames)
     for (std::size_t b = 0; b < f.bodies.size(); ++b) {
       const BodySample& s = f.bodies[b];
-      out += fmt::format("{:.17g},{},{},{},{},{},{}\n", f.time, t.body_names[b], vec(s.position), vec(s.velocity),
-                         vec(s.angular_velocity), vec(s.force), vec(s.torque));
+      out += fmt::format("{:.17g},{},{},{},{},{},{}\n", f.time, t.body_names[b], vec(s.position, digits),
+                         vec(s.velocity, digits), vec(s.angular_velocity, digits), vec(s.force, digits),
+                         vec(s.torque, digits));
     }
   return out;
 }
 
 // One row per (frame, contact point): overlap, normal, forces on j, torques on i, sliding flag.
-std::string contacts_csv(const Trajectory& t) {
+std::string contacts_csv(const Trajectory& t, int digits) {
   std::string out =
       "t,body_i,body_j,point,overlap,nx,ny,nz,fn_x,fn_y,fn_z,fc_x,fc_y,fc_z,ft_x,ft_y,ft_z,"
       "mr_x,mr_y,mr_z,mt_x,mt_y,mt_z,sliding\n";
   for (const Frame& f : t.frames)
     for (const ContactSample& s : f.contacts)
-      out += fmt::format("{:.17g},{},{},{},{:.17g},{},{},{},{},{},{},{}\n", f.time, t.body_names[s.body_i],
-                         t.body_names[s.body_j], s.point, s.overlap, vec(s.normal), vec(s.normal_force),
-                         vec(s.cohesion_force), vec(s.tangential_force), vec(s.rolling_torque),
-                         vec(s.spinning_torque), s.sliding ? 1 : 0);
+      out += fmt::format("{:.17g},{},{},{},{:.{}g},{},{},{},{},{},{},{}\n", f.time, t.body_names[s.body_i],
+                         t.body_names[s.body_j], s.point, s.overlap, digits, vec(s.normal, digits),
+                         vec(s.normal_force, digits), vec(s.cohesion_force, digits), vec(s.tangential_force, digits),
+                         vec(s.rolling_torque, digits), vec(s.spinning_torque, digits), s.sliding ? 1 : 0);
   return out;
 }
-
-}  // namespace
 
 void write_case_outputs(const CaseResult& result, const std::string& dir) {
   const Case& c = *result.source;

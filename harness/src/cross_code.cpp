@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <map>
 #include <mutex>
+#include <stdexcept>
 
 #include "demcheck/bullet/bullet.h"
 #include "demcheck/lammps/lammps.h"
@@ -57,7 +59,7 @@ std::vector<ReferenceCode> reference_codes() {
   return codes;
 }
 
-bool keeps_trajectory(const Case& c) {
+bool compares_trajectory(const Case& c) {
   switch (c.kind) {
     case TestKind::sliding:
     case TestKind::rolling:
@@ -66,6 +68,15 @@ bool keeps_trajectory(const Case& c) {
     default: return false;
   }
 }
+
+bool keeps_trajectory(const Case& c) {
+  return compares_trajectory(c) || c.kind == TestKind::stack || c.kind == TestKind::cohesion;
+}
+
+// The solver's cost per case and step (two to six bodies), measured; scheduling only.
+constexpr double kSolverCaseStepSeconds = 1e-6;
+
+double case_steps(const Case& c) { return (c.settle_time + c.duration) / c.dt; }
 
 std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& scenarios, const MatrixOptions& options) {
   std::vector<ReferenceCode> references;
@@ -76,6 +87,7 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
         references.push_back(std::move(code));
   std::vector<std::vector<CodeResults>> matrix(scenarios.size());
   std::vector<std::function<void()>> jobs;
+  std::vector<double> costs;  // estimated seconds per job, for the order only
   std::mutex time_lock;
   for (std::size_t si = 0; si < scenarios.size(); ++si) {
     const Scenario& s = scenarios[si];
@@ -85,13 +97,17 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
     solver.description = "demcheck's own solver";
     solver.results.resize(s.cases.size());
     for (std::size_t k = 0; k < s.cases.size(); ++k) {
-      jobs.push_back([&, si, k] {
+      const double cost = case_steps(s.cases[k]) * kSolverCaseStepSeconds;
+      costs.push_back(cost);
+      if (options.progress) options.progress->expect("solver", 1, cost);
+      jobs.push_back([&, si, k, cost] {
         const Case& c = scenarios[si].cases[k];
         CaseResult& r = matrix[si][0].results[k];
         const auto start = std::chrono::steady_clock::now();
         r.run = run_solver(c);
         r.run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         finish_case(r, c);
+        if (options.progress) options.progress->done("solver", 1, cost);
         std::lock_guard<std::mutex> lock(time_lock);
         matrix[si][0].wall_seconds += r.run.wall_seconds;
       });
@@ -116,13 +132,26 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
       std::vector<NormalModel> models;
       for (const Case& c : s.cases)
         if (std::find(models.begin(), models.end(), c.model) == models.end()) models.push_back(c.model);
+      const bool whole = references[ri].one_group_per_scenario;
+      if (whole) models.resize(1);
       for (NormalModel model : models) {
-        jobs.push_back([&, si, ri, model] {
+        double steps = 0.0;
+        std::size_t count = 0;
+        for (const Case& c : s.cases)
+          if (whole || c.model == model) {
+            steps += case_steps(c);
+            ++count;
+          }
+        const double cost = references[ri].start_seconds + steps * references[ri].case_step_seconds;
+        const std::string label = demcheck::code_label(references[ri].name, references[ri].variant);
+        costs.push_back(cost);
+        if (options.progress) options.progress->expect(label, count, cost);
+        jobs.push_back([&, si, ri, model, whole, cost, count, label] {
           const Scenario& sc = scenarios[si];
           std::vector<std::size_t> indices;
           std::vector<Case> group;
           for (std::size_t k = 0; k < sc.cases.size(); ++k)
-            if (sc.cases[k].model == model) {
+            if (whole || sc.cases[k].model == model) {
               indices.push_back(k);
               group.push_back(sc.cases[k]);
             }
@@ -131,7 +160,7 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
           context.timeout_seconds = options.timeout_seconds;
           context.work_dir = (std::filesystem::absolute(options.work_dir) /
                               (cr.variant.empty() ? cr.code : cr.code + "-" + cr.variant) / sc.test /
-                              std::filesystem::path(sc.source_file).stem() / to_string(model))
+                              std::filesystem::path(sc.source_file).stem() / (whole ? "all" : to_string(model)))
                                  .string();
           std::filesystem::create_directories(context.work_dir);
           const auto start = std::chrono::steady_clock::now();
@@ -157,13 +186,21 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
             cr.results[indices[n]].run = std::move(outputs[n]);
             finish_case(cr.results[indices[n]], sc.cases[indices[n]]);
           }
+          if (options.progress) options.progress->done(label, count, cost);
           std::lock_guard<std::mutex> lock(time_lock);
           cr.wall_seconds += seconds;
         });
       }
     }
   }
-  run_parallel(jobs, options.threads);
+  if (costs.size() != jobs.size()) throw std::logic_error("run_matrix: one cost per job");
+  // Longest first, so that the last job to finish is a short one (a stable order: ties keep theirs).
+  std::vector<std::size_t> order(jobs.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return costs[a] > costs[b]; });
+  std::vector<std::function<void()>> ordered;
+  for (std::size_t k : order) ordered.push_back(std::move(jobs[k]));
+  run_parallel(ordered, options.threads);
   return matrix;
 }
 
@@ -210,7 +247,7 @@ std::vector<Row> trajectory_divergence(const Scenario& s, const std::vector<Code
         const CaseResult& ra = codes[a].results[k];
         const CaseResult& rb = codes[b].results[k];
         const Case& c = s.cases[k];
-        if (!keeps_trajectory(c) || ra.run.status != "ok" || rb.run.status != "ok") continue;
+        if (!compares_trajectory(c) || ra.run.status != "ok" || rb.run.status != "ok") continue;
         if (ra.run.trajectory.frames.empty() || rb.run.trajectory.frames.empty()) continue;
         const int body = obs::moving_body(c);
         Difference position, velocity, spin;

@@ -1,7 +1,12 @@
 // demcheck: run two-body DEM validation scenarios and write divergence tables.
-//   demcheck run FILE.toml --out DIR   one scenario: trajectories, observables, its table
-//   demcheck verify [--out DIR]        every bundled scenario: the divergence table
-// Exit codes: 0 all rows pass (or are reported), 1 a row failed, 2 bad input (nothing written).
+//   demcheck run FILE.toml --out DIR        one scenario: trajectories, observables, its table
+//   demcheck verify [--out DIR]             every bundled scenario: the table and the report
+//   demcheck nightly --db PATH              verify plus the nightly sweeps, stored in the history
+//   demcheck history --db PATH              the stored runs
+//   demcheck diff A B --db PATH [--html F]  what changed between two stored runs
+//   demcheck report --run ID --db PATH      re-render a stored run
+// Exit codes: 0 all rows pass (or are reported), 1 a row failed or a regression, 2 bad input.
+// The commands themselves are in harness/src/commands_*.cpp.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -11,196 +16,10 @@
 #include <iostream>
 #include <map>
 
-#include "demcheck/harness/cross_code.h"
-#include "demcheck/harness/recorded.h"
-#include "demcheck/harness/results_io.h"
-#include "demcheck/harness/scenario.h"
+#include "demcheck/harness/commands.h"
 #include "demcheck/harness/verify.h"
 
-namespace {
-
 using namespace demcheck;
-
-constexpr int kExitFail = 1;
-constexpr int kExitBadInput = 2;
-
-std::vector<std::string> scenario_files(const std::string& dir) {
-  std::vector<std::string> files;
-  for (const auto& entry : std::filesystem::directory_iterator(dir))
-    if (entry.path().extension() == ".toml") files.push_back(entry.path().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-bool any_failure(const std::vector<Row>& rows) {
-  return std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.status == "fail" || r.status == "failed"; });
-}
-
-void print_summary(const std::vector<Row>& rows, std::ostream& out) {
-  std::map<std::string, std::map<std::string, int>> counts;  // test -> status -> n
-  std::vector<std::string> order;
-  for (const Row& r : rows) {
-    if (!counts.count(r.test)) order.push_back(r.test);
-    ++counts[r.test][r.status];
-  }
-  for (const std::string& test : order) {
-    out << fmt::format("  {:<16}", test);
-    for (const auto& [status, n] : counts[test]) out << fmt::format(" {}={}", status, n);
-    out << "\n";
-  }
-  for (const Row& r : rows)
-    if (r.status == "fail" || r.status == "failed")
-      out << fmt::format("  FAIL {} {} {} {}: value {:.6g} expected {:.6g} ({})\n", r.test, r.case_label, r.model,
-                         r.metric, r.value, r.expected, r.note);
-}
-
-std::vector<std::string> warnings_of(const std::vector<CaseResult>& results) {
-  std::vector<std::string> warnings;
-  for (const CaseResult& r : results)
-    for (const std::string& w : r.run.warnings) {
-      const std::string line = fmt::format("{} {}: {}", to_string(r.source->model), r.source->label, w);
-      warnings.push_back(line);
-    }
-  return warnings;
-}
-
-std::string header(const std::string& title, double seconds, const std::vector<std::string>& warnings) {
-  std::string text = fmt::format("# {}\n\nSolver wall time: {:.2f} s.\n", title, seconds);
-  if (!warnings.empty()) {
-    text += "\n## Warnings\n\n";
-    for (const std::string& w : warnings) text += "- " + w + "\n";
-  }
-  return text;
-}
-
-void write_tables(const std::vector<Row>& rows, const std::string& dir, const std::string& header_text) {
-  std::filesystem::create_directories(dir);
-  write_results_json(rows, (std::filesystem::path(dir) / "results.json").string());
-  write_results_md(rows, (std::filesystem::path(dir) / "results.md").string(), header_text);
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-int run_command(const std::string& file, const std::string& out_dir, int threads) {
-  Scenario scenario;
-  try {
-    scenario = load_scenario(file);
-  } catch (const ScenarioError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  }
-  const auto start = std::chrono::steady_clock::now();
-  const std::vector<CaseResult> results = run_cases(scenario.cases, threads, true);
-  const double seconds = seconds_since(start);
-  for (const CaseResult& r : results) write_case_outputs(r, out_dir);
-  CodeResults solver;
-  solver.code = "solver";
-  solver.results = results;
-  const std::vector<Row> rows = compare_with_analytic(scenario, solver);
-  const std::vector<std::string> warnings = warnings_of(results);
-  for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
-  write_tables(rows, out_dir, header("demcheck run " + file, seconds, warnings));
-  std::cout << fmt::format("{}: {} cases in {:.2f} s, {} rows -> {}\n", file, results.size(), seconds, rows.size(),
-                           out_dir);
-  print_summary(rows, std::cout);
-  return any_failure(rows) ? kExitFail : 0;
-}
-
-struct VerifyOptions {
-  std::string scenario_dir;
-  std::string out_dir;
-  int threads = 1;
-  bool require_all = false;
-  bool solver_only = false;
-  std::vector<std::string> codes;
-  double timeout_seconds = 300.0;
-};
-
-// Wall time and version per code, summed over the scenarios.
-std::string codes_table(const std::vector<std::vector<CodeResults>>& matrix, double total_seconds) {
-  std::string md = fmt::format("Wall time of the whole run: {:.2f} s.\n\n| code | version | wall time (s, summed over "
-                               "its processes) | status |\n|---|---|---|---|\n", total_seconds);
-  for (std::size_t k = 0; k < matrix.front().size(); ++k) {
-    double seconds = 0.0;
-    for (const auto& scenario : matrix) seconds += scenario[k].wall_seconds;
-    const CodeResults& c = matrix.front()[k];
-    const std::string name = code_label(c.code, c.variant);
-    md += fmt::format("| {} | {} | {:.2f} | {} |\n", name, c.version.empty() ? "-" : c.version, seconds,
-                      c.missing.empty() ? c.description : "unavailable: " + c.missing);
-  }
-  return md + "\n";
-}
-
-int verify_command(const VerifyOptions& options) {
-  // Every file is validated before anything runs: bad input stops the run with nothing written.
-  std::vector<Scenario> scenarios;
-  try {
-    for (const std::string& file : scenario_files(options.scenario_dir)) scenarios.push_back(load_scenario(file));
-  } catch (const ScenarioError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  }
-  if (scenarios.empty()) {
-    std::cerr << options.scenario_dir << ": no scenario files (*.toml)\n";
-    return kExitBadInput;
-  }
-  const auto start = std::chrono::steady_clock::now();
-  MatrixOptions matrix_options;
-  matrix_options.threads = options.threads;
-  matrix_options.work_dir = (std::filesystem::path(options.out_dir) / "work").string();
-  matrix_options.timeout_seconds = options.timeout_seconds;
-  matrix_options.solver_only = options.solver_only;
-  matrix_options.codes = options.codes;
-  const std::vector<std::vector<CodeResults>> matrix = run_matrix(scenarios, matrix_options);
-
-  std::vector<Row> rows;
-  std::vector<PairwiseEntry> pairwise;
-  std::vector<std::string> warnings;
-  for (std::size_t si = 0; si < scenarios.size(); ++si) {
-    const Scenario& s = scenarios[si];
-    const std::vector<CodeResults>& codes = matrix[si];
-    auto append = [&rows](std::vector<Row> more) { rows.insert(rows.end(), more.begin(), more.end()); };
-    for (const CodeResults& code : codes) append(compare_with_analytic(s, code));
-    for (std::size_t k = 1; k < codes.size(); ++k) append(compare_codes(s, codes[k], codes[0]));
-    append(trajectory_divergence(s, codes));
-    const std::vector<PairwiseEntry> entries = pairwise_summary(s, codes);
-    pairwise.insert(pairwise.end(), entries.begin(), entries.end());
-    for (const std::string& w : warnings_of(codes[0].results)) warnings.push_back(s.test + " " + w);
-  }
-  if (!options.solver_only) {
-    try {
-      const std::vector<Row> recorded = chrono_recorded_rows(scenarios, matrix, DEMCHECK_CHRONO_DATA);
-      rows.insert(rows.end(), recorded.begin(), recorded.end());
-    } catch (const std::exception& e) {
-      std::cerr << "chrono-recorded: " << e.what() << "\n";
-      return kExitBadInput;
-    }
-  }
-  const double seconds = seconds_since(start);
-  for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
-  const std::string timing = codes_table(matrix, seconds);
-  write_tables(rows, options.out_dir, header("demcheck verify", seconds, warnings) + "\n" + timing +
-                                           pairwise_markdown(pairwise));
-  std::cout << timing;
-  std::cout << fmt::format("{} rows in {:.2f} s -> {}/results.json\n", rows.size(), seconds, options.out_dir);
-  print_summary(rows, std::cout);
-  bool missing = false;
-  for (const CodeResults& c : matrix.front())
-    if (!c.missing.empty()) {
-      std::cout << fmt::format("  {} unavailable: {}\n", c.code, c.missing);
-      missing = true;
-    }
-  if (any_failure(rows)) return kExitFail;
-  if (options.require_all && missing) {
-    std::cout << "  --require-all: a reference code is not installed\n";
-    return kExitFail;
-  }
-  return 0;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"demcheck: verify DEM contact models against closed forms (Sunday et al. 2020 two-body tests)"};
@@ -214,22 +33,58 @@ int main(int argc, char** argv) {
   run->add_option("FILE", file, "scenario file (.toml)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", run_out, "output folder")->required();
 
-  VerifyOptions verify_options;
+  MatrixCommandOptions verify_options;
   verify_options.out_dir = "reports/verify";
   verify_options.scenario_dir = DEMCHECK_SCENARIO_DIR;
+  auto add_matrix_options = [](CLI::App* command, MatrixCommandOptions& o) {
+    command->add_option("--scenarios", o.scenario_dir, "folder of scenario files (default: the bundled ones)")
+        ->check(CLI::ExistingDirectory);
+    command->add_flag("--require-all", o.require_all,
+                      "fail if a reference code (lmp, yade) is not installed, instead of reporting it unavailable");
+    command->add_flag("--solver-only", o.solver_only, "run the solver and the closed forms only");
+    command->add_option("--codes", o.codes, "run only these reference codes (lammps, yade, bullet)")->delimiter(',');
+    command->add_option("--timeout", o.timeout_seconds, "seconds per reference process (default 300)")
+        ->check(CLI::PositiveNumber);
+  };
   CLI::App* verify = app.add_subcommand("verify", "run every bundled scenario through the solver and every "
-                                                  "reference code and write the divergence table (results.json, "
-                                                  "results.md); exit 1 if any row fails");
+                                                  "reference code; write the divergence table and the report "
+                                                  "(index.html, results.json, results.md, junit.xml, plots); "
+                                                  "exit 1 if any row fails");
   verify->add_option("--out", verify_options.out_dir, "output folder (default reports/verify)");
-  verify->add_option("--scenarios", verify_options.scenario_dir, "folder of scenario files (default: the bundled ones)")
-      ->check(CLI::ExistingDirectory);
-  verify->add_flag("--require-all", verify_options.require_all,
-                   "fail if a reference code (lmp, yade) is not installed, instead of reporting it unavailable");
-  verify->add_flag("--solver-only", verify_options.solver_only, "run the solver and the closed forms only");
-  verify->add_option("--codes", verify_options.codes, "run only these reference codes (lammps, yade, bullet)")
-      ->delimiter(',');
-  verify->add_option("--timeout", verify_options.timeout_seconds, "seconds per reference process (default 300)")
-      ->check(CLI::PositiveNumber);
+  add_matrix_options(verify, verify_options);
+
+  MatrixCommandOptions nightly_options = verify_options;
+  nightly_options.out_dir = "reports/nightly";
+  std::string db_path;
+  CLI::App* nightly = app.add_subcommand("nightly", "verify plus the nightly sweeps (a dt sweep per test with the "
+                                                    "observed order, finer angle sweeps near the threshold); the run "
+                                                    "is stored in the history database");
+  nightly->add_option("--db", db_path, "history database (SQLite; created if missing)")->required();
+  nightly->add_option("--out", nightly_options.out_dir, "report folder (default reports/nightly)");
+  add_matrix_options(nightly, nightly_options);
+
+  CLI::App* history = app.add_subcommand("history", "list the stored runs: id, time, commit, counts by status");
+  history->add_option("--db", db_path, "history database")->required()->check(CLI::ExistingFile);
+
+  long run_a = 0, run_b = 0;
+  std::string html_path;
+  CLI::App* diff = app.add_subcommand("diff", "rows that moved beyond their tolerance, new and fixed failures, rows "
+                                              "that appeared or vanished between two stored runs; exit 1 on a "
+                                              "regression");
+  diff->add_option("RUN_A", run_a, "the earlier run id")->required();
+  diff->add_option("RUN_B", run_b, "the later run id")->required();
+  diff->add_option("--db", db_path, "history database")->required()->check(CLI::ExistingFile);
+  diff->add_option("--html", html_path, "also write the diff as an HTML page with both runs' pictures");
+
+  ReportCommandOptions report_options;
+  CLI::App* report = app.add_subcommand("report", "re-render a stored run (HTML, Markdown, pictures) without "
+                                                  "rerunning anything");
+  report->add_option("--run", report_options.run, "run id")->required();
+  report->add_option("--db", report_options.db_path, "history database")->required()->check(CLI::ExistingFile);
+  report->add_option("--out", report_options.out_dir, "output folder (default reports/run-ID)");
+  report->add_flag("--only-failing", report_options.only_failing, "rows with status fail or failed only");
+  report->add_option("--test", report_options.test, "only this test (e.g. rolling)");
+  report->add_option("--code", report_options.code, "only this code (e.g. lammps, or \"lammps (naive)\")");
 
   try {
     app.parse(argc, argv);
@@ -238,6 +93,13 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return run_command(file, run_out, threads);
+    if (*nightly) {
+      nightly_options.threads = threads;
+      return nightly_command(nightly_options, db_path);
+    }
+    if (*history) return history_command(db_path);
+    if (*diff) return diff_command(db_path, run_a, run_b, html_path);
+    if (*report) return report_command(report_options);
     verify_options.threads = threads;
     return verify_command(verify_options);
   } catch (const std::exception& e) {

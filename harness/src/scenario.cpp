@@ -45,14 +45,14 @@ Case read_case(const Section& root, const TestSection& test, std::vector<NormalM
 
 }  // namespace
 
-Scenario parse_scenario(std::string_view toml_text, const std::string& source_name) {
+Scenario parse_scenario(std::string_view toml_text, const std::string& source_name, const ScenarioOptions& options) {
   Reader reader(source_name);
   toml::table tree = parse_toml(toml_text, reader);
   const Section root(reader, tree, "");
   root.allow_only(kTopLevelKeys);
 
   const TestSection test = read_test(root, root.has("sweep"));
-  const std::optional<Sweep> sweep = read_sweep(root);
+  const std::optional<Sweep> sweep = read_sweep(root, options.nightly);
   std::vector<NormalModel> models;
 
   // One case template per sweep value. Each value is written into the tree first, so that it is
@@ -94,14 +94,14 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source_na
   return scenario;
 }
 
-Scenario load_scenario(const std::string& path) {
+Scenario load_scenario(const std::string& path, const ScenarioOptions& options) {
   std::ifstream file(path, std::ios::binary);
   if (!file) {
     throw ScenarioError(fmt::format("{}: cannot read the scenario file: {}", path, std::strerror(errno)));
   }
   std::ostringstream text;
   text << file.rdbuf();
-  return parse_scenario(text.str(), path);
+  return parse_scenario(text.str(), path, options);
 }
 
 }  // namespace demcheck

@@ -63,7 +63,8 @@ struct Sweep {
 };
 
 // Reads and checks [sweep] against the file's tree (the target must exist and be numeric).
-std::optional<Sweep> read_sweep(const Section& root);
+// `nightly` adds the values of sweep.nightly_ranges (which are validated either way).
+std::optional<Sweep> read_sweep(const Section& root, bool nightly);
 // Replaces the target's value in the tree, so that the section readers validate it like any key.
 void write_sweep_value(toml::table& root, const Sweep& sweep, double value);
 // "e=0.50": the case label of one sweep value.

@@ -21,8 +21,8 @@ constexpr std::int64_t kMaxSweepValues = 100000;
 constexpr IntBound kDigits{0, 12};
 constexpr IntBound kLinspaceCount{2, kMaxSweepValues};
 
-constexpr std::array<std::string_view, 6> kSweepKeys{"name",   "target",   "digits",
-                                                     "values", "linspace", "ranges"};
+constexpr std::array<std::string_view, 8> kSweepKeys{"name",     "target", "digits",         "values",
+                                                     "linspace", "ranges", "nightly_ranges", "nightly_digits"};
 constexpr std::array<std::string_view, 3> kLinspaceKeys{"from", "to", "count"};
 constexpr std::array<std::string_view, 3> kRangeKeys{"from", "to", "step"};
 // Tables whose numbers describe one case; tolerances and the sweep itself are the same for all cases.
@@ -160,7 +160,7 @@ std::vector<SweepPoint> sorted_unique(std::vector<SweepPoint> points) {
 
 }  // namespace
 
-std::optional<Sweep> read_sweep(const Section& root) {
+std::optional<Sweep> read_sweep(const Section& root, bool nightly) {
   const auto s = root.section_if("sweep");
   if (!s) return std::nullopt;
   s->allow_only(kSweepKeys);
@@ -180,11 +180,17 @@ std::optional<Sweep> read_sweep(const Section& root) {
   }
   sweep.target_is_integer = resolve_target(*s, root.table(), sweep.path).is_integer();
   sweep.digits = s->integer_or("digits", kDigits, sweep.digits);
+  const int nightly_digits = s->integer_or("nightly_digits", kDigits, sweep.digits);
+  if (nightly) sweep.digits = nightly_digits;
 
   std::vector<SweepPoint> points;
   if (const toml::node* values = s->find("values")) add_values(*s, *values, points);
   if (s->has("linspace")) add_linspace(s->section("linspace"), points);
   if (const toml::node* ranges = s->find("ranges")) add_ranges(*s, *ranges, points);
+  // Finer sweeps (near a threshold) that only the nightly run adds; always validated.
+  std::vector<SweepPoint> nightly_points;
+  if (const toml::node* ranges = s->find("nightly_ranges")) add_ranges(*s, *ranges, nightly_points);
+  if (nightly) points.insert(points.end(), nightly_points.begin(), nightly_points.end());
   if (points.empty()) {
     root.reader().fail(s->line(), "sweep", "expected at least one of values, linspace, ranges");
   }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 
 #include "demcheck/bullet/bullet.h"
@@ -61,6 +62,21 @@ std::string describe_pairs(const Case& c) {
   return text;
 }
 
+// What Bullet receives of a case beyond its label: the mapped pair coefficients, at full
+// precision. Within one group (one scenario file) cases of the same label differ only in the normal
+// model, which Bullet does not have; it reaches Bullet only through these coefficients (the spin
+// length uses the model's static contact radius), so equal keys mean equal worlds.
+std::string input_key(const Case& c) {
+  std::string key = c.label;
+  for (std::size_t a = 0; a < c.bodies.size(); ++a)
+    for (std::size_t b = a + 1; b < c.bodies.size(); ++b) {
+      const PairCoefficients p = pair_coefficients(c, static_cast<int>(a), static_cast<int>(b));
+      key += fmt::format("|{:.17g},{:.17g},{:.17g},{:.17g}", p.restitution, p.friction, p.rolling_length,
+                         p.spinning_length);
+    }
+  return key;
+}
+
 }  // namespace
 
 std::vector<RunOutput> run_group(const std::vector<Case>& group, const ReferenceContext& context) {
@@ -70,7 +86,16 @@ std::vector<RunOutput> run_group(const std::vector<Case>& group, const Reference
   std::ofstream log(log_path);
   log << "# " << version() << ": rigid-body limit, the normal model of each case is ignored\n";
   const auto start = std::chrono::steady_clock::now();
+  std::map<std::string, std::size_t> first_run;  // input key -> index in outputs
   for (const Case& c : group) {
+    const std::string key = input_key(c);
+    if (const auto twin = first_run.find(key); twin != first_run.end()) {
+      outputs.push_back(outputs[twin->second]);
+      log << fmt::format("{} {} model={}: same Bullet input as model={}, result reused\n", c.test, c.label,
+                         to_string(c.model), to_string(group[twin->second].model));
+      continue;
+    }
+    first_run[key] = outputs.size();
     RunOutput out = run_case(c);
     if (out.status == "failed") out.log += fmt::format(" (log: {}; in process, no input file)", log_path);
     log << fmt::format("{} {} model={} status={}{}{}\n", c.test, c.label, to_string(c.model), out.status,
@@ -94,7 +119,10 @@ ReferenceCode reference_code() {
       "the rigid-body limit: Bullet's impulse-based rigid solver (no overlap, no contact stiffness), not a soft "
       "contact; every normal model gives the same result";
   code.run_group = &run_group;
+  code.one_group_per_scenario = true;
   code.version = &version;
+  // Scheduling hint (measured): ~5 us per case and step (the stack: 5.5 s for 1e6 steps).
+  code.case_step_seconds = 5e-6;
   return code;
 }
 

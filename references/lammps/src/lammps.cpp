@@ -169,6 +169,9 @@ ReferenceCode reference_code(Mapping mapping) {
     return run_group(group, context, mapping);
   };
   code.version = [] { return version(); };
+  // Scheduling hints (measured): ~0.3 s to start lmp, ~2 us per case and step with text dumps.
+  code.start_seconds = 0.3;
+  code.case_step_seconds = 2e-6;
   return code;
 }
 

@@ -101,7 +101,7 @@ def run_scene(entry):
     state = {'launch': 0}
     seen = set()
     gravity = v3(sc['gravity'])
-    every, steps, gstart = sc['record_every'], sc['steps'], sc['gravity_start_step']
+    every, steps, gstart = sc['frame_every'], sc['steps'], sc['gravity_start_step']
     pair_of = {}
     for k, c in enumerate(cases):
         for p in c['pairs']:
@@ -146,6 +146,18 @@ def run_scene(entry):
             counted[0] = real
             contacts_by_case(True)
 
+    def sliding_of(ph):
+        if law == 'mindlin': return ph.isSliding
+        return ph.shearForce.norm() >= ph.tangensOfFrictionAngle * ph.normalForce.norm() * (1 - 1e-6)
+
+    stuck = set()     # (id1, id2) of contacts not sliding at some step since the last frame
+
+    def slide():
+        # thinned frames: a frame's sliding flag must hold for every step since the previous frame
+        for i in O.interactions:
+            if i.isReal and not sliding_of(i.phys):
+                stuck.add((i.id1, i.id2))
+
     def rec():
         n = O.iter - state['launch']
         if n % every and n != steps:
@@ -173,17 +185,17 @@ def run_scene(entry):
                 fc = nrm * (-ph.adhesionForce) if law == 'mindlin' and sc['gamma'] > 0 else Vector3(0, 0, 0)
                 ft = ph.shearForce * flip
                 if law == 'mindlin':
-                    rt = ph.momentBend * (-flip); st_ = ph.momentTwist * (-flip); sliding = ph.isSliding
+                    rt = ph.momentBend * (-flip); st_ = ph.momentTwist * (-flip)
                 elif law == 'cohfrict':
                     rt = ph.moment_bending * (-flip); st_ = ph.moment_twist * (-flip)
-                    sliding = ph.shearForce.norm() >= ph.tangensOfFrictionAngle * ph.normalForce.norm() * (1 - 1e-6)
                 else:
                     rt = Vector3(0, 0, 0); st_ = Vector3(0, 0, 0)
-                    sliding = ph.shearForce.norm() >= ph.tangensOfFrictionAngle * ph.normalForce.norm() * (1 - 1e-6)
+                sliding = sliding_of(ph) and (i.id1, i.id2) not in stuck
                 buf += [float(ba), float(bb), g.penetrationDepth]
                 buf.extend(nrm); buf.extend(fn); buf.extend(fc); buf.extend(ft); buf.extend(rt); buf.extend(st_)
                 buf.append(1.0 if sliding else 0.0)
             OUT.write(struct.pack('<%dd' % len(buf), *buf))
+        stuck.clear()
 
     loop = [ForceResetter(),
             InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb(), Bo1_Facet_Aabb()]),
@@ -193,6 +205,7 @@ def run_scene(entry):
     O.engines = loop + [newton]
     globals()['REC'] = rec
     globals()['CFG'] = cfg
+    globals()['SLIDE'] = slide
     if sc['settle_steps'] > 0:
         if gstart < 0: newton.gravity = gravity
         newton.damping = sc['settle_damping']
@@ -220,10 +233,13 @@ def run_scene(entry):
     # forces belong to the same step. A PyRunner call costs ~70 us, so it fires every record_every
     # steps only, and O.run is split where gravity switches on and before an off-period last step.
     # After the launch, per-pair settings of new contacts are checked every record_every steps too.
+    # With thinned frames (frame_every > the scenario's record_every) a light per-step runner keeps
+    # the sliding flag exact: it only notes contacts that stick, at ~1 us per contact.
     recorder = PyRunner(iterPeriod=every, initRun=True, command='REC()')
     if needs_config:
         loop[-1] = PyRunner(iterPeriod=every, initRun=True, command='CFG()')
-    O.engines = loop + [recorder, newton]
+    slider = [PyRunner(iterPeriod=1, initRun=True, command='SLIDE()')] if sc['track_sliding'] else []
+    O.engines = loop + slider + [recorder, newton]
     last_regular = steps - steps % every
     stops = sorted(set([x for x in (gstart,) if 0 < x <= last_regular] + [last_regular + 1]))
     done = 0
@@ -234,7 +250,7 @@ def run_scene(entry):
             newton.gravity = gravity
     if last_regular != steps:
         O.run(steps - done, True)
-        O.engines = loop + [PyRunner(iterPeriod=1, initRun=True, command='REC()'), newton]
+        O.engines = loop + slider + [PyRunner(iterPeriod=1, initRun=True, command='REC()'), newton]
         O.run(1, True)
 
 for sc in SCENES:

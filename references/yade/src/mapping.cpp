@@ -289,6 +289,7 @@ CaseMapping map_case(const Case& c) {
   // Scene-level settings: cases share a scene only if all of these are equal.
   spec["scene"] = {{"law", out.law}, {"dt", c.dt}, {"steps", std::lround(c.duration / c.dt)},
                    {"settle_steps", settle_steps}, {"record_every", c.record_every},
+                   {"frame_every", frame_every(c)}, {"track_sliding", frame_every(c) > c.record_every},
                    {"gravity", vec(c.gravity)},
                    {"gravity_start_step", c.gravity_start > 0.0 ? std::lround(c.gravity_start / c.dt) : -1L},
                    {"gamma", gamma}, {"moments", out.law == "mindlin" && rolling},
@@ -296,6 +297,10 @@ CaseMapping map_case(const Case& c) {
                    {"settle_damping", out.law == "cohfrict" && settle_steps > 0 ? 0.5 : 0.0},
                    {"plate", out.law == "cohfrict" ? "facet" : "wall"}};
   if (plate >= 0) spec["scene"]["plate_body"] = {body_json(c.bodies[plate]), materials[plate]};
+  if (frame_every(c) > c.record_every)
+    out.warnings.push_back(fmt::format("YADE frames every {} steps, not every {} (a Python call per frame and case "
+                                       "costs ~0.1 ms); the sliding flag still covers every step",
+                                       frame_every(c), c.record_every));
   out.spec = std::move(spec);
   out.available = true;
   return out;

@@ -17,9 +17,11 @@ Vec3 vec_at(const double* p) { return Vec3(p[0], p[1], p[2]); }
 
 }  // namespace
 
+int frame_every(const Case& c) { return std::max(kMinFrameEvery, c.record_every); }
+
 std::size_t expected_frames(const Case& c) {
   const long steps = std::lround(c.duration / c.dt);
-  const long every = std::max(1, c.record_every);
+  const long every = frame_every(c);
   return static_cast<std::size_t>(steps / every + 1 + (steps % every != 0 ? 1 : 0));
 }
 

@@ -123,6 +123,9 @@ ReferenceCode reference_code() {
   code.description = "YADE 2023.02a: Hertz-Mindlin, linear ViscElMat and CohFrict laws (soft contacts)";
   code.run_group = run_group;
   code.version = version;
+  // Scheduling hints (measured): ~1.3 s to start yade, ~11 us per case and step (engines + recorder).
+  code.start_seconds = 1.3;
+  code.case_step_seconds = 1.1e-5;
   return code;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "demcheck/harness/case.h"
+#include "demcheck/harness/progress.h"
 #include "demcheck/harness/reference.h"
 #include "demcheck/harness/results.h"
 #include "demcheck/harness/verify.h"
@@ -26,8 +27,10 @@ struct CodeResults {
 // The codes of the table, in column order: the solver first, then the reference registry.
 std::vector<ReferenceCode> reference_codes();
 
-// Whether a case's trajectory is kept for the trajectory divergence (tests 5, 6, 7 and the test 3
-// contact at e = 0.5); the rest are dropped once their observables are extracted.
+// Whether the trajectories of a case are compared between codes (tests 5, 6, 7 and the test 3
+// contact at e = 0.5), and whether they are kept at all: those, plus tests 1 and 2 for the report's
+// pictures. The rest are dropped once their observables are extracted.
+bool compares_trajectory(const Case& c);
 bool keeps_trajectory(const Case& c);
 
 struct MatrixOptions {
@@ -36,6 +39,7 @@ struct MatrixOptions {
   double timeout_seconds = 300.0;
   bool solver_only = false;
   std::vector<std::string> codes;    // run only these reference codes (by name); empty = all
+  Progress* progress = nullptr;      // told of every job before the run and as each job finishes
 };
 
 // Runs every scenario through the solver and every reference code. Independent work (a solver case,

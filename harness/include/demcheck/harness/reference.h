@@ -29,6 +29,14 @@ struct ReferenceCode {
   std::function<std::string()> version;  // the version string of the program or library used
   // "" when the code can run here, else why not (e.g. "lmp not found in PATH"); the registry sets it.
   std::function<std::string()> missing;
+  // One group per scenario instead of one per model: for a code whose input barely depends on the
+  // model (Bullet's rigid contact), so that it can run each distinct mapped input once.
+  bool one_group_per_scenario = false;
+  // Scheduling only (results never depend on it): a group is estimated to take start_seconds +
+  // (its cases' steps) x case_step_seconds; the longest groups start first. Measured on a 2-core
+  // machine; rough values are fine.
+  double start_seconds = 0.0;
+  double case_step_seconds = 1e-6;
 };
 
 }  // namespace demcheck

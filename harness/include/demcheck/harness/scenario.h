@@ -18,11 +18,16 @@ struct ScenarioError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+struct ScenarioOptions {
+  bool nightly = false;  // add the sweep's nightly_ranges (finer sweeps of `demcheck nightly`)
+};
+
 // Reads and validates the whole file, expands models x sweep values into cases (model-major).
-Scenario load_scenario(const std::string& path);
+Scenario load_scenario(const std::string& path, const ScenarioOptions& options = {});
 
 // The same from text; `source_name` is the FILE of messages and Case::source_file.
-Scenario parse_scenario(std::string_view toml_text, const std::string& source_name);
+Scenario parse_scenario(std::string_view toml_text, const std::string& source_name,
+                        const ScenarioOptions& options = {});
 
 // "stack", "cohesion", ... -> TestKind (the inverse of to_string(TestKind)); nullopt otherwise.
 std::optional<TestKind> parse_test_kind(std::string_view name);

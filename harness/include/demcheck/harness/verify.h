@@ -22,6 +22,14 @@ struct CaseResult {
 // not depend on the thread count (each case is an independent simulation).
 std::vector<CaseResult> run_cases(const std::vector<Case>& cases, int threads, bool keep_trajectories);
 
+// A trajectory as CSV: one row per (frame, body): t, body, position, velocity, angular velocity,
+// force, torque; and one row per (frame, contact point) with overlap, normal, the forces on j, the
+// torques on i and the sliding flag. Headers in docs/report-data.md. Times always round-trip; the
+// other numbers have `digits` significant digits (17: they round-trip too).
+constexpr int kRoundTripDigits = 17;
+std::string bodies_csv(const Trajectory& t, int digits = kRoundTripDigits);
+std::string contacts_csv(const Trajectory& t, int digits = kRoundTripDigits);
+
 // Writes per case DIR/<model>_<label>/trajectory.csv, contacts.csv and observables.json.
 void write_case_outputs(const CaseResult& result, const std::string& dir);
 

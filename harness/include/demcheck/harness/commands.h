@@ -1,0 +1,55 @@
+// The commands of the demcheck program (harness/src/main.cpp parses the command line only).
+// Exit codes: 0 all rows pass (or are reported), 1 a row failed or a regression, 2 bad input
+// (a scenario file, a database, a run id: nothing written).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace demcheck {
+
+constexpr int kExitFail = 1;
+constexpr int kExitBadInput = 2;
+
+struct MatrixCommandOptions {
+  std::string scenario_dir;          // folder of *.toml
+  std::string out_dir;               // the report folder
+  int threads = 1;
+  bool require_all = false;          // unavailable reference codes fail the run
+  bool solver_only = false;
+  std::vector<std::string> codes;    // only these reference codes; empty = all
+  double timeout_seconds = 300.0;    // per reference process
+};
+
+// `demcheck run FILE --out DIR`: one scenario through the solver, per-case files and its table.
+int run_command(const std::string& file, const std::string& out_dir, int threads);
+
+// `demcheck verify`: the whole matrix and the report folder (docs/report-data.md).
+int verify_command(const MatrixCommandOptions& options);
+
+// `demcheck nightly --db PATH`: the matrix with the nightly sweeps (sweep.nightly_ranges and the
+// dt sweep of nightly.h), the report folder, and the run stored in the history database.
+int nightly_command(const MatrixCommandOptions& options, const std::string& db_path);
+
+// `demcheck history --db PATH`: one line per stored run.
+int history_command(const std::string& db_path);
+
+// `demcheck diff A B --db PATH [--html FILE]`: what moved, newly fails, got fixed, appeared or
+// vanished from run A to run B; exit 1 on a regression. --html also writes the diff as a page with
+// both runs' pictures side by side (their folders beside FILE).
+int diff_command(const std::string& db_path, long run_a, long run_b, const std::string& html_path);
+
+struct ReportCommandOptions {
+  std::string db_path;
+  long run = 0;
+  std::string out_dir;               // default reports/run-<id>
+  bool only_failing = false;         // rows with status fail or failed only
+  std::string test;                  // only this test ("" = all)
+  std::string code;                  // only this code ("" = all)
+};
+
+// `demcheck report --run ID --db PATH`: re-renders a stored run (HTML, Markdown, pictures) without
+// running anything.
+int report_command(const ReportCommandOptions& options);
+
+}  // namespace demcheck

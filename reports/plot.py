@@ -1,0 +1,841 @@
+#!/usr/bin/python3
+"""The report's pictures: DIR/results.json and DIR/data/ -> DIR/plots/*.png and DIR/plots/manifest.json.
+
+Usage: /usr/bin/python3 reports/plot.py DIR
+
+The folder layout and the manifest format are in docs/report-data.md. This script computes no physics:
+it draws values that are already in results.json (a closed form is a row's `expected` with reference
+"analytic") or in the kept trajectory CSVs (projections and norms of the recorded vectors only).
+
+Every picture is drawn on its own: one that cannot be drawn, or that raises, goes to the manifest's
+"missing" list with the reason, and the others are still drawn.
+
+Exit codes: 0 when it ran (even if some pictures are missing); 2 for a bad invocation (no DIR, no
+readable DIR/results.json); 3 when matplotlib or numpy cannot be imported (the manifest says so).
+"""
+
+import json
+import math
+import os
+import re
+import sys
+import traceback
+import warnings
+
+EXIT_OK = 0
+EXIT_BAD_INVOCATION = 2
+EXIT_NO_MATPLOTLIB = 3
+
+DPI = 100                           # with the figure sizes below: <= 1000 x 800 px, well under 300 kB
+PNG_METADATA = {"Software": None}   # no version string: the same input gives the same bytes
+RESIDUAL_FLOOR = 1e-17              # |e' - e| = 0 exactly is drawn here on the log axis
+SPARSE_SERIES = 30                  # series with at most this many points get markers
+ASSERTED = ("pass", "fail", "expected_divergence")
+
+# Trajectory tests: which picture, and which torque the fourth panel shows.
+TORQUE_SOURCE = {
+    "sliding": ("body", "|torque on the body| (N m)"),
+    "rolling": ("mr", "|rolling torque| (N m)"),
+    "spinning": ("mt", "|spinning torque| (N m)"),
+}
+
+MODEL_STYLES = [("o", "-"), ("s", "--"), ("^", ":"), ("D", "-."), ("v", (0, (5, 1))), ("x", (0, (1, 3)))]
+KNOWN_MODELS = ["hooke", "hertz", "flores"]
+
+
+class Missing(Exception):
+    """A picture that cannot be drawn from the data at hand; the message is the reason."""
+
+
+# ---------------------------------------------------------------------------------------------------
+# Reading
+
+
+def code_label(code, variant):
+    return code + " (" + variant + ")" if variant else code
+
+
+def row_label(row):
+    return code_label(row.get("code", ""), row.get("variant", ""))
+
+
+def number(x):
+    """A JSON number, or None for null / absent / non-finite."""
+    if isinstance(x, bool) or not isinstance(x, (int, float)):
+        return None
+    return float(x) if math.isfinite(x) else None
+
+
+def safe_name(text):
+    return re.sub(r"[^A-Za-z0-9._-]", "_", text)
+
+
+def label_value(label, key):
+    """The number in a case label such as "e=0.500" or "phi=62.5" (key "e" or "phi"), else None."""
+    m = re.search(r"(?:^|[\s,;])" + re.escape(key) + r"\s*=\s*([-+0-9.eE]+)", label or "")
+    if not m:
+        return None
+    try:
+        return float(m.group(1))
+    except ValueError:
+        return None
+
+
+def read_table(path, rel, text_columns):
+    """A CSV file with a header line as {column: numpy array}: TEXT_COLUMNS as strings, every other
+    column as float. Raises ValueError on a field that is not a number."""
+    import numpy as np
+
+    with open(path, encoding="utf-8") as f:
+        header = f.readline().strip().split(",")
+    absent = [c for c in text_columns if c not in header]
+    if absent:
+        raise Missing("%s has no column %s" % (rel, ", ".join(absent)))
+    numeric = [k for k, name in enumerate(header) if name not in text_columns]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")   # a header-only file is an empty table, not a warning
+        data = np.loadtxt(path, delimiter=",", skiprows=1, usecols=numeric, dtype=float, ndmin=2,
+                          encoding="utf-8").reshape(-1, len(numeric))
+        table = {header[k]: data[:, j] for j, k in enumerate(numeric)}
+        for c in text_columns:
+            table[c] = np.loadtxt(path, delimiter=",", skiprows=1, usecols=[header.index(c)], dtype=str,
+                                  ndmin=1, encoding="utf-8").reshape(-1)
+    return table
+
+
+def require(table, columns, rel):
+    absent = [c for c in columns if c not in table]
+    if absent:
+        raise Missing("%s has no column %s" % (rel, ", ".join(absent)))
+
+
+BODY_COLUMNS = ["t", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "tx", "ty", "tz"]
+
+
+class Trajectory:
+    """One kept trajectory of data/index.json, its CSVs read lazily."""
+
+    def __init__(self, root, entry):
+        self.root = root
+        self.entry = entry
+        self.test = entry.get("test", "")
+        self.case = entry.get("case", "")
+        self.model = entry.get("model", "")
+        self.label = code_label(entry.get("code", ""), entry.get("variant", "") or "")
+        self.moving_body = entry.get("moving_body")
+        self._bodies = None
+        self._contacts = None
+
+    def _path(self, key):
+        rel = self.entry.get(key)
+        if not rel:
+            raise Missing("data/index.json names no %s file for %s %s %s %s"
+                          % (key, self.test, self.model, self.label, self.case))
+        path = os.path.join(self.root, rel)
+        if not os.path.isfile(path):
+            raise Missing("%s does not exist" % rel)
+        return path
+
+    def bodies(self):
+        """{body name: {column: numpy array over its frames}}, bodies in file order."""
+        if self._bodies is None:
+            rel = self.entry.get("bodies")
+            table = read_table(self._path("bodies"), rel, ["body"])
+            require(table, BODY_COLUMNS, rel)
+            names = table.pop("body")
+            order = list(dict.fromkeys(names.tolist()))
+            self._bodies = {name: {k: v[names == name] for k, v in table.items()} for name in order}
+        return self._bodies
+
+    def contacts(self):
+        """{column: numpy array over the contact rows} of the contacts CSV."""
+        if self._contacts is None:
+            rel = self.entry.get("contacts")
+            self._contacts = read_table(self._path("contacts"), rel, ["body_i", "body_j"])
+        return self._contacts
+
+    def release(self):
+        self._bodies = self._contacts = None
+
+    def moving(self):
+        bodies = self.bodies()
+        name = self.moving_body
+        if name not in bodies:
+            raise Missing("moving body %r is not in %s" % (name, self.entry.get("bodies")))
+        return bodies[name]
+
+    def frame_times(self):
+        return self.moving()["t"]
+
+    def per_frame(self, columns):
+        """For each frame of the moving body, the sum over the contact points that involve it of each
+        given array over the contact rows (frames x len(columns); NaN where it has no contact)."""
+        import numpy as np
+
+        times = self.frame_times()
+        contacts = self.contacts()
+        involved = (contacts["body_i"] == self.moving_body) | (contacts["body_j"] == self.moving_body)
+        t = contacts["t"][involved]
+        frame = np.searchsorted(times, t)
+        frame_ok = frame < len(times)
+        frame_ok[frame_ok] = times[frame[frame_ok]] == t[frame_ok]   # contact rows of kept frames only
+        values = np.stack([c[involved] for c in columns], axis=1)[frame_ok]
+        sums = np.zeros((len(times), len(columns)))
+        np.add.at(sums, frame[frame_ok], values)
+        sums[~np.isin(np.arange(len(times)), frame[frame_ok])] = np.nan
+        return sums
+
+
+# ---------------------------------------------------------------------------------------------------
+# Drawing helpers
+
+
+class Styles:
+    """One colour per code label and one marker/linestyle per model, the same in every picture."""
+
+    def __init__(self, labels, models):
+        import matplotlib
+
+        palette = list(matplotlib.colormaps["tab10"].colors) + list(matplotlib.colormaps["Dark2"].colors) \
+            + list(matplotlib.colormaps["tab20b"].colors)
+        self.colours = {label: palette[k % len(palette)] for k, label in enumerate(labels)}
+        ordered = [m for m in KNOWN_MODELS if m in models] + [m for m in models if m not in KNOWN_MODELS]
+        self.models = {m: MODEL_STYLES[k % len(MODEL_STYLES)] for k, m in enumerate(ordered)}
+
+    def colour(self, label):
+        if label not in self.colours:
+            self.colours[label] = "0.3"
+        return self.colours[label]
+
+    def marker(self, model):
+        return self.models.get(model, ("*", "-"))[0]
+
+    def linestyle(self, model):
+        return self.models.get(model, ("*", "-"))[1]
+
+
+def figure(plt, rows, cols, width, height, **kwargs):
+    fig, axes = plt.subplots(rows, cols, figsize=(width, height), squeeze=False, **kwargs)
+    return fig, axes
+
+
+def code_model_legend(fig, ax, styles, labels, models):
+    """One small legend outside the axes: colours = codes, then markers/linestyles = models."""
+    from matplotlib.lines import Line2D
+
+    handles = [Line2D([], [], color=styles.colour(l), lw=2) for l in labels]
+    names = list(labels)
+    if models:
+        handles.append(Line2D([], [], linestyle="none"))
+        names.append("model:")
+        handles += [Line2D([], [], color="0.35", marker=styles.marker(m), linestyle=styles.linestyle(m),
+                           markersize=5) for m in models]
+        names += list(models)
+    ax.legend(handles, names, title="code:", fontsize=7, title_fontsize=7, loc="upper left",
+              bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, frameon=False, alignment="left")
+
+
+def layout(fig):
+    """tight_layout: legends drawn with ax.legend outside the axes are inside its box."""
+    fig.tight_layout()
+
+
+def save(plt, fig, root, name):
+    """Saves the figure as plots/NAME.png (atomically) and returns the manifest path."""
+    rel = "plots/" + safe_name(name) + ".png"
+    path = os.path.join(root, rel)
+    tmp = path + ".tmp"
+    fig.savefig(tmp, dpi=DPI, format="png", metadata=PNG_METADATA)
+    plt.close(fig)
+    os.replace(tmp, path)
+    return rel
+
+
+def series_kwargs(styles, label, model, n_points):
+    return dict(color=styles.colour(label), linestyle=styles.linestyle(model), lw=1.2,
+                marker=styles.marker(model) if n_points <= SPARSE_SERIES else None, markersize=3.5)
+
+
+def fmt(x):
+    return "%.6g" % x
+
+
+# ---------------------------------------------------------------------------------------------------
+# Row-based pictures (tests normal_impact and oblique_impact)
+
+
+class RowIndex:
+    def __init__(self, rows):
+        self.rows = rows
+        self.tests = []
+        seen = set()
+        for r in rows:
+            if r.get("test") not in seen:
+                seen.add(r.get("test"))
+                self.tests.append(r.get("test"))
+        self.labels = []
+        seen = set()
+        for r in rows:
+            label = row_label(r)
+            if label not in seen:
+                seen.add(label)
+                self.labels.append(label)
+        self.models = []
+        for r in rows:
+            if r.get("model") not in self.models:
+                self.models.append(r.get("model"))
+
+    def of(self, test, metric=None, reference=None):
+        return [r for r in self.rows if r.get("test") == test and (metric is None or r.get("metric") == metric)
+                and (reference is None or r.get("reference") == reference)]
+
+
+def measured(rows):
+    """{(case, model, label): value} from rows with a value; the first row wins (every reference of
+    one measurement carries the same value)."""
+    out = {}
+    for r in rows:
+        v = number(r.get("value"))
+        key = (r.get("case"), r.get("model"), row_label(r))
+        if v is not None and key not in out:
+            out[key] = v
+    return out
+
+
+def ordered(items, order):
+    rank = {x: k for k, x in enumerate(order)}
+    return sorted(items, key=lambda x: rank.get(x, len(rank)))
+
+
+def plot_normal_impact(plt, ctx):
+    """e' against e, every code and model, with the identity and |e' - e| on a log axis."""
+    rows = [r for r in ctx.index.of("normal_impact", "e_out", "analytic")]
+    if not rows:
+        raise Missing("no e_out rows with reference analytic in results.json")
+    # The input e of a case: the analytic expected of its e_out rows (exact), else its label.
+    e_of_case = {}
+    for r in rows:
+        e = number(r.get("expected"))
+        if e is not None:
+            e_of_case.setdefault(r.get("case"), e)
+    series = {}
+    for r in rows:
+        value = number(r.get("value"))
+        e = number(r.get("expected"))
+        if e is None:
+            e = e_of_case.get(r.get("case"), label_value(r.get("case"), "e"))
+        if value is None or e is None:
+            continue
+        residual = number(r.get("abs_err"))
+        series.setdefault((row_label(r), r.get("model")), []).append((e, value, residual))
+    if not series:
+        raise Missing("every e_out row of normal_impact has a null value")
+
+    fig, axes = figure(plt, 2, 1, 9.5, 7.0, sharex=True, gridspec_kw={"height_ratios": [3, 2]})
+    top, bottom = axes[0][0], axes[1][0]
+    top.plot([0, 1], [0, 1], color="black", lw=0.8, label="_identity", zorder=0)
+    any_floor = False
+    labels = ordered({k[0] for k in series}, ctx.index.labels)
+    models = ordered({k[1] for k in series}, ctx.styles.models)
+    for label in labels:
+        for model in models:
+            points = sorted(series.get((label, model), []))
+            if not points:
+                continue
+            kw = series_kwargs(ctx.styles, label, model, len(points))
+            top.plot([p[0] for p in points], [p[1] for p in points], **kw)
+            res = [(p[0], abs(p[2])) for p in points if p[2] is not None]
+            if res:
+                any_floor = any_floor or any(r == 0 for _, r in res)
+                bottom.plot([p[0] for p in res], [max(r, RESIDUAL_FLOOR) for _, r in res], **kw)
+    top.set_ylabel("e' (measured)")
+    top.set_title("Normal impact: restitution out against restitution in")
+    top.grid(alpha=0.3)
+    bottom.set_yscale("log")
+    bottom.set_xlabel("e (input)")
+    bottom.set_ylabel("|e' - e|")
+    bottom.grid(alpha=0.3, which="both")
+    code_model_legend(fig, top, ctx.styles, labels, models)
+    layout(fig)
+    rel = save(plt, fig, ctx.root, "normal_impact_restitution")
+    caption = ("e' (metric e_out) against the input e for every code and model; the black line is e' = e. "
+               "Lower panel: |e' - e| (the rows' abs_err against the closed form)")
+    caption += ", zeros drawn at %g." % RESIDUAL_FLOOR if any_floor else "."
+    return [(rel, "Normal impact: e' against e", caption)]
+
+
+def plot_oblique_impact(plt, ctx):
+    """Per model: e_t and omega' against the impact angle, closed form and threshold angles."""
+    index = ctx.index
+    metric_rows = {m: index.of("oblique_impact", m) for m in ("e_t", "omega_out", "phi_deg")}
+    if not metric_rows["e_t"] and not metric_rows["omega_out"]:
+        raise Missing("no e_t or omega_out rows in results.json")
+    phi_of = measured(metric_rows["phi_deg"])
+    onset = {}          # (model, label) -> onset_full_sliding_deg
+    rigid = {}          # model -> analytic expected of the onset (the rigid-body threshold)
+    for r in index.of("oblique_impact", "onset_full_sliding_deg"):
+        v = number(r.get("value"))
+        if v is not None:
+            onset.setdefault((r.get("model"), row_label(r)), v)
+        e = number(r.get("expected"))
+        if e is not None and r.get("reference") == "analytic":
+            rigid.setdefault(r.get("model"), e)
+
+    def angle(case, model, label):
+        phi = phi_of.get((case, model, label))
+        return phi if phi is not None else label_value(case, "phi")
+
+    models = ordered({r.get("model") for m in ("e_t", "omega_out") for r in metric_rows[m]}, ctx.styles.models)
+    outputs = []
+    for model in models:
+        try:
+            outputs.append(oblique_figure(plt, ctx, model, metric_rows, angle, onset, rigid))
+        except Missing as e:
+            ctx.missing("oblique_impact", "model %s: %s" % (model, e))
+        except Exception as e:  # one model's picture must not stop the others
+            ctx.crashed("oblique_impact", "model %s" % model, e)
+    if not outputs:
+        raise Missing("no oblique-impact picture could be drawn")
+    return outputs
+
+
+def oblique_figure(plt, ctx, model, metric_rows, angle, onset, rigid):
+    fig, axes = figure(plt, 1, 2, 11.0, 4.6)
+    labels_drawn = []
+    for ax, metric, ylabel in ((axes[0][0], "e_t", "e_t"), (axes[0][1], "omega_out", "omega' (rad/s)")):
+        rows = [r for r in metric_rows[metric] if r.get("model") == model]
+        values = measured(rows)
+        series = {}
+        for (case, _, label), v in values.items():
+            phi = angle(case, model, label)
+            if phi is not None:
+                series.setdefault(label, []).append((phi, v))
+        for label in ordered(series, ctx.index.labels):
+            points = sorted(series[label])
+            ax.plot([p[0] for p in points], [p[1] for p in points],
+                    **series_kwargs(ctx.styles, label, model, len(points)))
+            if label not in labels_drawn:
+                labels_drawn.append(label)
+        closed = {}
+        for r in rows:
+            e = number(r.get("expected"))
+            if r.get("reference") == "analytic" and e is not None:
+                phi = angle(r.get("case"), model, row_label(r))
+                if phi is not None:
+                    closed.setdefault(phi, e)
+        if closed:
+            points = sorted(closed.items())
+            ax.plot([p[0] for p in points], [p[1] for p in points], color="black", lw=0.9, zorder=5,
+                    label="closed form")
+        for label in labels_drawn:
+            if (model, label) in onset:
+                ax.axvline(onset[(model, label)], color=ctx.styles.colour(label), lw=0.8, linestyle=":")
+        if model in rigid:
+            ax.axvline(rigid[model], color="black", lw=1.0, linestyle="--")
+        ax.set_xlabel("impact angle phi (deg)")
+        ax.set_ylabel(ylabel)
+        ax.grid(alpha=0.3)
+    if not labels_drawn:
+        plt.close(fig)
+        raise Missing("no e_t or omega_out value for this model")
+    from matplotlib.lines import Line2D
+
+    handles = [Line2D([], [], color=ctx.styles.colour(l), lw=2) for l in labels_drawn]
+    names = list(labels_drawn)
+    handles.append(Line2D([], [], color="black", lw=0.9))
+    names.append("closed form (analytic)")
+    handles.append(Line2D([], [], color="0.3", lw=0.8, linestyle=":"))
+    names.append("onset of full sliding (per code)")
+    if model in rigid:
+        handles.append(Line2D([], [], color="black", lw=1.0, linestyle="--"))
+        names.append("rigid threshold %s deg" % fmt(rigid[model]))
+    axes[0][1].legend(handles, names, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0),
+                      borderaxespad=0.0, frameon=False)
+    fig.suptitle("Oblique impact (%s): tangential restitution and spin against the impact angle" % model,
+                 fontsize=11)
+    layout(fig)
+    rel = save(plt, fig, ctx.root, "oblique_impact_%s" % model)
+    caption = ("%s: e_t and omega' against the impact angle for every code; thin black: the closed form "
+               "(rows' expected, reference analytic, where it applies); dotted verticals: each code's "
+               "onset_full_sliding_deg" % model)
+    caption += "; dashed: the rigid-body threshold %s deg." % fmt(rigid[model]) if model in rigid else "."
+    return rel, "Oblique impact, %s" % model, caption
+
+
+# ---------------------------------------------------------------------------------------------------
+# Trajectory pictures
+
+
+def vectors(table, prefix_or_columns):
+    """Columns x, y, z (or the three named) of a table as one frames x 3 array."""
+    import numpy as np
+
+    return np.stack([table[c] for c in prefix_or_columns], axis=1)
+
+
+def series_label(traj, several_cases):
+    return traj.label + (" / " + traj.case if several_cases else "")
+
+
+def plot_motion(plt, ctx, test):
+    """Per model: x(t), v(t), |omega|(t) and the torque of the moving body, every code overlaid."""
+    trajectories = ctx.trajectories_of(test)
+    outputs = []
+    for model in ordered({t.model for t in trajectories}, ctx.styles.models):
+        try:
+            outputs.append(motion_figure(plt, ctx, test, model, [t for t in trajectories if t.model == model]))
+        except Missing as e:
+            ctx.missing(test, "model %s: %s" % (model, e))
+        except Exception as e:
+            ctx.crashed(test, "model %s" % model, e)
+    if not outputs:
+        raise Missing("no %s picture could be drawn" % test)
+    return outputs
+
+
+def motion_figure(plt, ctx, test, model, trajectories):
+    source, torque_label = TORQUE_SOURCE[test]
+    several_cases = len({t.case for t in trajectories}) > 1
+    fig, axes = figure(plt, 2, 2, 11.0, 6.8, sharex=True)
+    ax_x, ax_v, ax_w, ax_m = axes[0][0], axes[0][1], axes[1][0], axes[1][1]
+    import numpy as np
+
+    drawn, problems, usable = [], [], []
+    for traj in trajectories:
+        try:
+            body = traj.moving()
+        except Missing as e:
+            problems.append("%s: %s" % (traj.label, e))
+            continue
+        if len(body["t"]) == 0:
+            problems.append("%s: no frames" % traj.label)
+            continue
+        usable.append((traj, body))
+    # Along the launch direction (the initial velocity) when every body has one, else norms.
+    along = bool(usable) and all(np.linalg.norm(vectors(b, ("vx", "vy", "vz"))[0]) > 0 for _, b in usable)
+    for k, (traj, body) in enumerate(usable):
+        t = body["t"]
+        position = vectors(body, ("x", "y", "z"))
+        velocity = vectors(body, ("vx", "vy", "vz"))
+        if along:
+            launch = velocity[0] / np.linalg.norm(velocity[0])
+            x, v = (position - position[0]) @ launch, velocity @ launch
+        else:
+            x, v = np.linalg.norm(position - position[0], axis=1), np.linalg.norm(velocity, axis=1)
+        style = dict(color=ctx.styles.colour(traj.label), lw=1.3,
+                     linestyle=["-", "--", "-.", ":"][k % 4] if several_cases else "-")
+        name = series_label(traj, several_cases)
+        ax_x.plot(t, x, label=name, **style)
+        ax_v.plot(t, v, **style)
+        ax_w.plot(t, np.linalg.norm(vectors(body, ("wx", "wy", "wz")), axis=1), **style)
+        try:
+            if source == "body":
+                torque = vectors(body, ("tx", "ty", "tz"))
+            else:
+                contacts = traj.contacts()
+                columns = [source + "_x", source + "_y", source + "_z"]
+                require(contacts, ["t"] + columns, traj.entry.get("contacts"))
+                torque = traj.per_frame([contacts[c] for c in columns])
+            ax_m.plot(t, np.linalg.norm(torque, axis=1), **style)
+        except Missing as e:
+            problems.append("%s torque: %s" % (traj.label, e))
+        drawn.append(name)
+    if not drawn:
+        plt.close(fig)
+        raise Missing("; ".join(problems) or "no trajectory")
+    ax_x.set_ylabel("distance along launch direction (m)" if along else "|x - x0| (m)")
+    ax_v.set_ylabel("velocity along launch direction (m/s)" if along else "|v| (m/s)")
+    ax_w.set_ylabel("|omega| (rad/s)")
+    ax_m.set_ylabel(torque_label)
+    for ax in (ax_w, ax_m):
+        ax.set_xlabel("t (s)")
+    for ax in (ax_x, ax_v, ax_w, ax_m):
+        ax.grid(alpha=0.3)
+    ax_v.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, frameon=False,
+                handles=ax_x.get_lines(), labels=drawn)
+    fig.suptitle("%s (%s): the moving body, every code" % (test.capitalize(), model), fontsize=11)
+    layout(fig)
+    rel = save(plt, fig, ctx.root, "%s_%s" % (test, model))
+    torque_text = {"body": "the norm of the torque on the body",
+                   "mr": "the norm of the contact's rolling torque (mr)",
+                   "mt": "the norm of the contact's spinning torque (mt)"}[source]
+    caption = ("%s, %s: position and velocity %s, |omega| and %s against time, from the kept (thinned) "
+               "trajectories." % (test, model,
+                                  "along the launch direction" if along else "as norms (no launch velocity)",
+                                  torque_text))
+    if problems:
+        caption += " Not drawn: " + "; ".join(problems) + "."
+    return rel, "%s, %s" % (test.capitalize(), model), caption
+
+
+def plot_cohesion(plt, ctx):
+    """Per model: (f_n + f_c) . n and the overlap against time, one line per case and code."""
+    trajectories = ctx.trajectories_of("cohesion")
+    models = ordered({t.model for t in trajectories}, ctx.styles.models)
+    cases = ordered({t.case for t in trajectories}, [t.case for t in trajectories])
+    labels = ordered({t.label for t in trajectories}, ctx.index.labels + [t.label for t in trajectories])
+    import matplotlib
+
+    import numpy as np
+
+    case_colours = {c: matplotlib.colormaps["tab10"].colors[k % 10] for k, c in enumerate(cases)}
+    code_styles = {l: ["-", "--", ":", "-."][k % 4] for k, l in enumerate(labels)}
+    fig, axes = figure(plt, len(models), 2, 11.0, 1.0 + 2.6 * len(models), sharex=True)
+    problems, drawn_any = [], False
+    for row, model in enumerate(models):
+        ax_f, ax_o = axes[row][0], axes[row][1]
+        for traj in [t for t in trajectories if t.model == model]:
+            try:
+                times = traj.frame_times()
+                # (f_n + f_c) . n and the overlap, per frame (summed over points: one for two spheres).
+                columns = ["fn_x", "fn_y", "fn_z", "fc_x", "fc_y", "fc_z", "nx", "ny", "nz", "overlap"]
+                contacts = traj.contacts()
+                require(contacts, ["t"] + columns, traj.entry.get("contacts"))
+                normal_force = sum((contacts["fn_" + c] + contacts["fc_" + c]) * contacts["n" + c] for c in "xyz")
+                force, overlap = traj.per_frame([normal_force, contacts["overlap"]]).T
+            except Missing as e:
+                problems.append("%s %s %s: %s" % (model, traj.label, traj.case, e))
+                continue
+            points = int(np.count_nonzero(~np.isnan(force)))
+            style = dict(color=case_colours[traj.case], linestyle=code_styles[traj.label], lw=1.3,
+                         marker="." if points <= SPARSE_SERIES else None, markersize=3)
+            ax_f.plot(times, force, **style)
+            ax_o.plot(times, overlap, **style)
+            drawn_any = True
+        ax_f.set_ylabel("%s\n(f_n + f_c) . n (N)" % model)
+        ax_o.set_ylabel("overlap (m)")
+        for ax in (ax_f, ax_o):
+            ax.grid(alpha=0.3)
+            ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
+    if not drawn_any:
+        plt.close(fig)
+        raise Missing("; ".join(problems) or "no cohesion trajectory")
+    axes[-1][0].set_xlabel("t (s)")
+    axes[-1][1].set_xlabel("t (s)")
+    from matplotlib.lines import Line2D
+
+    handles = [Line2D([], [], color=case_colours[c], lw=2) for c in cases]
+    handles += [Line2D([], [], color="0.3", linestyle=code_styles[l]) for l in labels]
+    axes[0][1].legend(handles, cases + labels, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0),
+                      borderaxespad=0.0, frameon=False, title="case (colour), code (line)", title_fontsize=7)
+    fig.suptitle("Cohesion: normal force and overlap against time", fontsize=11)
+    layout(fig)
+    rel = save(plt, fig, ctx.root, "cohesion_force_overlap")
+    caption = ("Per model: the normal force (f_n + f_c projected on the contact normal) and the overlap of "
+               "the contact against time, one line per case (colour) and code (line style); gaps: no contact.")
+    if problems:
+        caption += " Not drawn: " + "; ".join(problems) + "."
+    return [(rel, "Cohesion: normal force and overlap", caption)]
+
+
+def spheres_of(traj):
+    """The bodies of a stack that move at some kept frame (the plate never does), in file order."""
+    import numpy as np
+
+    out = []
+    for name, b in traj.bodies().items():
+        velocity = vectors(b, ("vx", "vy", "vz"))
+        position = vectors(b, ("x", "y", "z"))
+        if len(position) and (np.any(np.nan_to_num(velocity) != 0) or np.any(position[0] != position[-1])):
+            out.append(name)
+    return out
+
+
+def plot_stack(plt, ctx):
+    """Final z of every sphere per code, and the lateral drift (max over spheres) against time."""
+    import numpy as np
+
+    trajectories = ctx.trajectories_of("stack")
+    fig, axes = figure(plt, 1, 2, 11.0, 4.6)
+    ax_z, ax_d = axes[0][0], axes[0][1]
+    problems, labels, models, names = [], [], [], []
+    drawn = []
+    for traj in trajectories:
+        try:
+            spheres = spheres_of(traj)
+            bodies = traj.bodies()
+        except Missing as e:
+            problems.append("%s %s: %s" % (traj.model, traj.label, e))
+            continue
+        if not spheres:
+            problems.append("%s %s: no moving body" % (traj.model, traj.label))
+            continue
+        for s in spheres:
+            if s not in names:
+                names.append(s)
+        drawn.append((traj, spheres, bodies))
+        if traj.label not in labels:
+            labels.append(traj.label)
+        if traj.model not in models:
+            models.append(traj.model)
+    if not drawn:
+        plt.close(fig)
+        raise Missing("; ".join(problems) or "no stack trajectory")
+    labels = ordered(labels, ctx.index.labels + labels)
+    models = ordered(models, list(ctx.styles.models) + models)
+    n_series = len(drawn)
+    for k, (traj, spheres, bodies) in enumerate(sorted(drawn, key=lambda d: (labels.index(d[0].label),
+                                                                             models.index(d[0].model)))):
+        offset = (k - (n_series - 1) / 2) * (0.6 / max(n_series, 1))   # side by side around each sphere
+        xs = [names.index(s) + offset for s in spheres]
+        zs = [bodies[s]["z"][-1] for s in spheres]
+        colour = ctx.styles.colour(traj.label)
+        ax_z.plot(xs, zs, linestyle="none", marker=ctx.styles.marker(traj.model), color=colour, markersize=5)
+        times = bodies[spheres[0]]["t"]
+        frames = min(len(bodies[s]["t"]) for s in spheres)
+        drift = np.max([np.hypot(bodies[s]["x"][:frames], bodies[s]["y"][:frames]) for s in spheres], axis=0)
+        times = times[:frames]
+        ax_d.plot(times, drift, color=colour, linestyle=ctx.styles.linestyle(traj.model), lw=1.3)
+    ax_z.set_xticks(range(len(names)))
+    ax_z.set_xticklabels(names)
+    ax_z.set_ylabel("final z (m)")
+    ax_z.set_title("final positions (last kept frame)", fontsize=9)
+    ax_d.set_xlabel("t (s)")
+    ax_d.set_ylabel("max over spheres of sqrt(x^2 + y^2) (m)")
+    ax_d.set_title("lateral drift", fontsize=9)
+    ax_d.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
+    for ax in (ax_z, ax_d):
+        ax.grid(alpha=0.3)
+    code_model_legend(fig, ax_d, ctx.styles, labels, models)
+    fig.suptitle("Stack: final positions and lateral drift", fontsize=11)
+    layout(fig)
+    rel = save(plt, fig, ctx.root, "stack_positions_drift")
+    caption = ("Left: z of each sphere at the last kept frame, per code (colour) and model (marker), side by "
+               "side. Right: the largest lateral distance sqrt(x^2 + y^2) of any sphere from the column's "
+               "axis against time.")
+    if problems:
+        caption += " Not drawn: " + "; ".join(problems) + "."
+    return [(rel, "Stack: final positions and lateral drift", caption)]
+
+
+# ---------------------------------------------------------------------------------------------------
+# Driver
+
+ROW_PLOTS = {"normal_impact": plot_normal_impact, "oblique_impact": plot_oblique_impact}
+TRAJECTORY_PLOTS = {
+    "sliding": lambda plt, ctx: plot_motion(plt, ctx, "sliding"),
+    "rolling": lambda plt, ctx: plot_motion(plt, ctx, "rolling"),
+    "spinning": lambda plt, ctx: plot_motion(plt, ctx, "spinning"),
+    "cohesion": plot_cohesion,
+    "stack": plot_stack,
+}
+
+
+class Context:
+    def __init__(self, root, rows, trajectories, no_data_reason):
+        self.root = root
+        self.index = RowIndex(rows)
+        self.trajectories = trajectories
+        self.no_data_reason = no_data_reason
+        labels = list(self.index.labels) + [t.label for t in trajectories if t.label not in self.index.labels]
+        models = list(self.index.models) + [t.model for t in trajectories if t.model not in self.index.models]
+        self.styles = Styles(labels, models)
+        self.manifest = {"plots": [], "missing": [], "error": ""}
+
+    def trajectories_of(self, test):
+        found = [t for t in self.trajectories if t.test == test]
+        if not found:
+            raise Missing(self.no_data_reason or "no trajectory kept for this test in data/index.json")
+        return found
+
+    def missing(self, test, reason):
+        self.manifest["missing"].append({"test": test, "reason": reason})
+
+    def crashed(self, test, what, error):
+        last = traceback.format_exception_only(type(error), error)[-1].strip()
+        self.missing(test, "%s: plot.py failed: %s" % (what, last))
+        traceback.print_exc(file=sys.stderr)
+
+
+def load_trajectories(root):
+    """The kept trajectories, or ([], reason) when there are none."""
+    path = os.path.join(root, "data", "index.json")
+    if not os.path.isfile(path):
+        return [], "no data/index.json: only the pictures drawn from results.json"
+    try:
+        with open(path, encoding="utf-8") as f:
+            entries = json.load(f).get("trajectories", [])
+    except (OSError, ValueError, AttributeError) as e:
+        return [], "data/index.json unreadable: %s" % e
+    return [Trajectory(root, e) for e in entries if isinstance(e, dict)], ""
+
+
+def write_manifest(plots_dir, manifest):
+    path = os.path.join(plots_dir, "manifest.json")
+    with open(path + ".tmp", "w", encoding="utf-8") as f:
+        json.dump(manifest, f, indent=1, ensure_ascii=False)
+        f.write("\n")
+    os.replace(path + ".tmp", path)
+
+
+def main(argv):
+    if len(argv) != 2 or argv[1] in ("-h", "--help"):
+        sys.stderr.write("usage: plot.py DIR   (reads DIR/results.json, DIR/data/; writes DIR/plots/)\n")
+        return EXIT_BAD_INVOCATION
+    root = argv[1]
+    if not os.path.isdir(root):
+        sys.stderr.write("plot.py: %s is not a folder\n" % root)
+        return EXIT_BAD_INVOCATION
+    plots_dir = os.path.join(root, "plots")
+    os.makedirs(plots_dir, exist_ok=True)
+    for name in os.listdir(plots_dir):   # no stale picture survives a run
+        if name.endswith(".png") or name.endswith(".png.tmp"):
+            os.remove(os.path.join(plots_dir, name))
+
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        import numpy  # noqa: F401  (matplotlib needs it; named so that its absence is reported clearly)
+    except Exception as e:  # ImportError, or a broken installation
+        reason = "matplotlib/numpy cannot be imported by %s: %s" % (sys.executable, e)
+        sys.stderr.write("plot.py: %s (apt-get install python3-matplotlib python3-numpy)\n" % reason)
+        write_manifest(plots_dir, {"plots": [], "missing": [], "error": reason})
+        return EXIT_NO_MATPLOTLIB
+    plt.rcParams.update({"font.size": 8, "axes.titlesize": 9, "svg.hashsalt": "demcheck"})
+
+    try:
+        with open(os.path.join(root, "results.json"), encoding="utf-8") as f:
+            rows = json.load(f)
+        if not isinstance(rows, list):
+            raise ValueError("not a JSON array")
+        rows = [r for r in rows if isinstance(r, dict)]
+    except (OSError, ValueError) as e:
+        reason = "cannot read %s: %s" % (os.path.join(root, "results.json"), e)
+        sys.stderr.write("plot.py: %s\n" % reason)
+        write_manifest(plots_dir, {"plots": [], "missing": [], "error": reason})
+        return EXIT_BAD_INVOCATION
+
+    trajectories, no_data_reason = load_trajectories(root)
+    ctx = Context(root, rows, trajectories, no_data_reason)
+    tests = list(ctx.index.tests) + [t.test for t in trajectories if t.test not in ctx.index.tests]
+    seen = []
+    for test in tests:
+        if test in seen:
+            continue
+        seen.append(test)
+        draw = ROW_PLOTS.get(test) or TRAJECTORY_PLOTS.get(test)
+        if draw is None:
+            ctx.missing(test, "plot.py draws no picture for this test")
+            continue
+        try:
+            for rel, title, caption in draw(plt, ctx):
+                ctx.manifest["plots"].append({"test": test, "file": rel, "title": title, "caption": caption})
+        except Missing as e:
+            ctx.missing(test, str(e))
+        except Exception as e:  # a crash in one picture must not stop the others
+            ctx.crashed(test, "the picture", e)
+        finally:
+            plt.close("all")
+            for traj in trajectories:   # each test's data is read once and dropped after its pictures
+                if traj.test == test:
+                    traj.release()
+    write_manifest(plots_dir, ctx.manifest)
+    print("plot.py: %d pictures, %d missing -> %s" % (len(ctx.manifest["plots"]), len(ctx.manifest["missing"]),
+                                                     os.path.join(plots_dir, "manifest.json")))
+    return EXIT_OK
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
