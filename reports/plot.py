@@ -569,7 +569,7 @@ def motion_figure(plt, ctx, test, model, trajectories):
 
 
 def plot_cohesion(plt, ctx):
-    """Per model: (f_n + f_c) . n and the overlap against time, one line per case and code."""
+    """Per model: the normal force f_n . n and the overlap against time, one line per case and code."""
     trajectories = ctx.trajectories_of("cohesion")
     models = ordered({t.model for t in trajectories}, ctx.styles.models)
     cases = ordered({t.case for t in trajectories}, [t.case for t in trajectories])
@@ -587,11 +587,12 @@ def plot_cohesion(plt, ctx):
         for traj in [t for t in trajectories if t.model == model]:
             try:
                 times = traj.frame_times()
-                # (f_n + f_c) . n and the overlap, per frame (summed over points: one for two spheres).
-                columns = ["fn_x", "fn_y", "fn_z", "fc_x", "fc_y", "fc_z", "nx", "ny", "nz", "overlap"]
+                # f_n . n and the overlap, per frame (summed over points: one for two spheres). f_n is the
+                # whole normal force, cohesion included (docs/report-data.md): f_c is not added again.
+                columns = ["fn_x", "fn_y", "fn_z", "nx", "ny", "nz", "overlap"]
                 contacts = traj.contacts()
                 require(contacts, ["t"] + columns, traj.entry.get("contacts"))
-                normal_force = sum((contacts["fn_" + c] + contacts["fc_" + c]) * contacts["n" + c] for c in "xyz")
+                normal_force = sum(contacts["fn_" + c] * contacts["n" + c] for c in "xyz")
                 force, overlap = traj.per_frame([normal_force, contacts["overlap"]]).T
             except Missing as e:
                 problems.append("%s %s %s: %s" % (model, traj.label, traj.case, e))
@@ -602,7 +603,7 @@ def plot_cohesion(plt, ctx):
             ax_f.plot(times, force, **style)
             ax_o.plot(times, overlap, **style)
             drawn_any = True
-        ax_f.set_ylabel("%s\n(f_n + f_c) . n (N)" % model)
+        ax_f.set_ylabel("%s\nnormal force f_n . n (N)" % model)
         ax_o.set_ylabel("overlap (m)")
         for ax in (ax_f, ax_o):
             ax.grid(alpha=0.3)
@@ -621,7 +622,8 @@ def plot_cohesion(plt, ctx):
     fig.suptitle("Cohesion: normal force and overlap against time", fontsize=11)
     layout(fig)
     rel = save(plt, fig, ctx.root, "cohesion_force_overlap")
-    caption = ("Per model: the normal force (f_n + f_c projected on the contact normal) and the overlap of "
+    caption = ("Per model: the normal force (f_n, cohesion included, projected on the contact normal) and the "
+               "overlap of "
                "the contact against time, one line per case (colour) and code (line style); gaps: no contact.")
     if problems:
         caption += " Not drawn: " + "; ".join(problems) + "."

@@ -14,8 +14,9 @@ namespace demcheck {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// Differences below this relative to |q| are round-off, not discretisation error: no order.
-constexpr double kRoundOff = 1e-12;
+// Differences below this relative to |q| are below every tolerance of the table (round-off, or a
+// value that does not depend on dt, such as a static overlap): no order is measured.
+constexpr double kRoundOff = 1e-9;
 
 Row info_row(const Case& c, const std::string& label, const std::string& metric, double value, double expected,
              const std::string& reference, const std::string& note) {
@@ -80,7 +81,7 @@ std::vector<Row> dt_sweep_rows(const std::vector<Scenario>& scenarios, int threa
       if (!std::isfinite(d1) || !std::isfinite(d2))
         note = "not measured at every dt";
       else if (d1 <= floor || d2 <= floor)
-        note = fmt::format("the values agree to round-off ({:.3g}, {:.3g}): no discretisation error to measure", d1, d2);
+        note = fmt::format("the values agree to 1e-9 relative ({:.3g}, {:.3g}): no discretisation error to measure", d1, d2);
       else
         order = std::log2(d1 / d2);
       rows.push_back(info_row(base, base.label + " dt sweep", "order_" + metric, order, 1.0, "first order", note));

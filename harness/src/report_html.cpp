@@ -27,16 +27,19 @@ namespace fs = std::filesystem;
 const std::vector<std::string> kStatuses = {"pass", "fail", "expected_divergence", "unavailable", "failed", "info"};
 
 constexpr const char* kStyle = R"(
-body{font:14px/1.45 system-ui,-apple-system,"Segoe UI",Roboto,sans-serif;color:#1d1d1d;margin:1.2em auto;max-width:1500px;padding:0 1em}
+body{font:14px/1.45 system-ui,-apple-system,"Segoe UI",Roboto,sans-serif;color:#1d1d1d;
+  margin:1.2em auto;max-width:1500px;padding:0 1em}
 h1{font-size:1.5em;margin:.2em 0}h2{font-size:1.25em;margin:1.6em 0 .4em;border-bottom:1px solid #ccc}
 table{border-collapse:collapse;font-size:12px;margin:.4em 0}
 th,td{border:1px solid #d8d8d8;padding:2px 5px;text-align:left;vertical-align:top}
 th{background:#f0f0f0}
 .num td,.num th{text-align:right}.num td:first-child,.num th:first-child{text-align:left}
-.rows td:nth-child(5),.rows td:nth-child(6),.rows td:nth-child(8),.rows td:nth-child(9),.rows td:nth-child(10){text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}
+.rows td:nth-child(5),.rows td:nth-child(6),.rows td:nth-child(8),.rows td:nth-child(9),.rows td:nth-child(10){
+  text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}
 .rows td:last-child{max-width:48em}
 .codes td:nth-child(2),.codes td:last-child{text-align:left}
-tr.s-pass td{background:#edf8ea}tr.s-fail td{background:#fbdcda}tr.s-failed td{background:#f5b9b4;font-weight:600}
+tr.s-pass td{background:#edf8ea}tr.s-fail td{background:#fbdcda}
+tr.s-failed td{background:#f5b9b4;font-weight:600}
 tr.s-expected_divergence td{background:#fff3d1}tr.s-unavailable td{color:#666;background:#f4f4f4}
 .warn{background:#fff3d1;border-left:4px solid #d9a200;padding:.35em .8em;margin:.5em 0}
 .bad{background:#fbdcda;border-left:4px solid #c62828;padding:.35em .8em;margin:.5em 0}
@@ -283,8 +286,9 @@ std::string summary(const std::vector<Row>& rows, const RunInfo& info, const Plo
     for (const std::string& s : kStatuses) out += "<td>" + (counts.count(s) ? std::to_string(counts.at(s)) : "");
     std::string about;
     if (c != nullptr && line.own) about = escape_markup(c->description);
-    if (c != nullptr && !line.own) about = "a variant of " + escape_markup(c->code) + " (wall time in its line)";
-    if (c != nullptr && !c->missing.empty()) about += (about.empty() ? "" : "; ") + ("<b>missing:</b> " + escape_markup(c->missing));
+    if (c != nullptr && !line.own) about = "variant of " + escape_markup(c->code);
+    if (c != nullptr && !c->missing.empty())
+      about += (about.empty() ? "" : "; ") + ("<b>missing:</b> " + escape_markup(c->missing));
     out += "<td>" + std::to_string(total) + "<td>" + about + "</tr>\n";
   }
   out += "<tr><th>all<th><th>" + seconds(info.wall_seconds);

@@ -43,15 +43,23 @@ std::size_t count(const std::string& text, const std::string& needle) {
   return n;
 }
 
-// A fresh copy of the fixture in a folder of this test's own.
-fs::path fresh_copy() {
-  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / ("demcheck_report_" + std::to_string(::getpid()) + "_" +
-                                                    test->test_suite_name() + "_" + test->name());
-  fs::remove_all(dir);
-  fs::copy(kFixture, dir, fs::copy_options::recursive);
-  return dir;
-}
+// A fresh copy of the fixture in a folder of this test's own, removed when the test ends (also
+// when an ASSERT stops it early).
+class FixtureCopy {
+ public:
+  FixtureCopy() {
+    const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    path = fs::temp_directory_path() / ("demcheck_report_" + std::to_string(::getpid()) + "_" +
+                                        test->test_suite_name() + "_" + test->name());
+    fs::remove_all(path);
+    fs::copy(kFixture, path, fs::copy_options::recursive);
+  }
+  ~FixtureCopy() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+  fs::path path;
+};
 
 std::vector<Row> fixture_rows() { return read_results_json((kFixture / "results.json").string()); }
 
@@ -168,7 +176,8 @@ TEST(ReportJunit, EscapeMarkup) {
 }
 
 TEST(ReportJunit, OneTestcasePerRowWithCorrectCounts) {
-  const fs::path dir = fresh_copy();
+  const FixtureCopy copy;
+  const fs::path& dir = copy.path;
   const std::vector<Row> rows = fixture_rows();
   const std::string path = (dir / "junit.xml").string();
   write_junit_xml(rows, fixture_run_info(), path);
@@ -227,11 +236,11 @@ TEST(ReportJunit, OneTestcasePerRowWithCorrectCounts) {
                     dir.string(), (dir / "xml_check.log").string(), 60.0);
     EXPECT_EQ(r.exit_code, 0) << read_text(dir / "xml_check.log");
   }
-  fs::remove_all(dir);
 }
 
 TEST(ReportHtml, EveryRowOnceAndMissingPythonExplained) {
-  const fs::path dir = fresh_copy();
+  const FixtureCopy copy;
+  const fs::path& dir = copy.path;
   const std::vector<Row> rows = fixture_rows();
   ScopedEnvironment no_python("DEMCHECK_PYTHON", "/nonexistent/python3");
   PlotOutcome plots;
@@ -260,11 +269,11 @@ TEST(ReportHtml, EveryRowOnceAndMissingPythonExplained) {
   EXPECT_NE(html.find("yade is not installed"), std::string::npos);
   EXPECT_NE(html.find("ae825f2fixture"), std::string::npos);
   EXPECT_NE(html.find("26.1 s"), std::string::npos);
-  fs::remove_all(dir);
 }
 
 TEST(ReportHtml, FailingPlotScriptIsReported) {
-  const fs::path dir = fresh_copy();
+  const FixtureCopy copy;
+  const fs::path& dir = copy.path;
   const fs::path script = dir / "fake_plot.sh";
   std::ofstream(script) << "echo 'ImportError: No module named matplotlib' >&2\nexit 1\n";
   ScopedEnvironment shell("DEMCHECK_PYTHON", "/bin/sh");
@@ -278,11 +287,11 @@ TEST(ReportHtml, FailingPlotScriptIsReported) {
   EXPECT_NE(html.find("Pictures are missing"), std::string::npos);
   EXPECT_NE(html.find("No module named matplotlib"), std::string::npos);
   EXPECT_EQ(count(html, "<tr class=\"s-"), fixture_rows().size());
-  fs::remove_all(dir);
 }
 
 TEST(ReportHtml, PlotTimeoutAndMissingScriptAreReported) {
-  const fs::path dir = fresh_copy();
+  const FixtureCopy copy;
+  const fs::path& dir = copy.path;
   const fs::path script = dir / "slow_plot.sh";
   std::ofstream(script) << "sleep 30\n";
   ScopedEnvironment shell("DEMCHECK_PYTHON", "/bin/sh");
@@ -293,13 +302,13 @@ TEST(ReportHtml, PlotTimeoutAndMissingScriptAreReported) {
   const PlotOutcome none = draw_plots(dir.string(), (dir / "no_such_script.py").string());
   EXPECT_FALSE(none.drawn);
   EXPECT_NE(none.reason.find("does not exist"), std::string::npos) << none.reason;
-  fs::remove_all(dir);
 }
 
 // plot.py itself, run by a Python that cannot import matplotlib (-S: no site packages).
 TEST(ReportPlots, PlotScriptWithoutMatplotlibSaysWhy) {
   if (find_in_path(kSystemPython).empty()) GTEST_SKIP() << kSystemPython << " is not installed";
-  const fs::path dir = fresh_copy();
+  const FixtureCopy copy;
+  const fs::path& dir = copy.path;
   const fs::path python = dir / "python-without-site";
   std::ofstream(python) << "#!/bin/sh\nexec " << kSystemPython << " -S \"$@\"\n";
   fs::permissions(python, fs::perms::owner_all);
@@ -314,12 +323,12 @@ TEST(ReportPlots, PlotScriptWithoutMatplotlibSaysWhy) {
   EXPECT_NE(html.find("Pictures are missing"), std::string::npos);
   EXPECT_NE(html.find("matplotlib/numpy cannot be imported"), std::string::npos);
   EXPECT_TRUE(image_sources(html).empty());
-  fs::remove_all(dir);
 }
 
 TEST(ReportPlots, FixtureDrawsEveryTestAndThePageShowsThem) {
   SKIP_WITHOUT_MATPLOTLIB();
-  const fs::path dir = fresh_copy();
+  const FixtureCopy copy;
+  const fs::path& dir = copy.path;
   ScopedEnvironment system_python("DEMCHECK_PYTHON", kSystemPython);
   const std::vector<Row> rows = fixture_rows();
   const PlotOutcome plots = write_report(rows, fixture_run_info(), dir.string());
@@ -350,12 +359,12 @@ TEST(ReportPlots, FixtureDrawsEveryTestAndThePageShowsThem) {
   EXPECT_EQ(html.find("Pictures are missing"), std::string::npos);
   EXPECT_EQ(count(html, "<tr class=\"s-"), rows.size());
   EXPECT_EQ(count(read_text(dir / "junit.xml"), "<testcase "), rows.size());
-  fs::remove_all(dir);
 }
 
 TEST(ReportPlots, SameInputSameBytes) {
   SKIP_WITHOUT_MATPLOTLIB();
-  const fs::path dir = fresh_copy();
+  const FixtureCopy copy;
+  const fs::path& dir = copy.path;
   ScopedEnvironment system_python("DEMCHECK_PYTHON", kSystemPython);
   ASSERT_TRUE(draw_plots(dir.string()).drawn);
   std::map<std::string, std::string> first;
@@ -366,12 +375,12 @@ TEST(ReportPlots, SameInputSameBytes) {
   EXPECT_EQ(first.size(), second.size());
   EXPECT_TRUE(first == second) << "plot.py output differs between two runs on the same input";
   for (const auto& [path, bytes] : first) EXPECT_EQ(bytes.find("Matplotlib version"), std::string::npos) << path;
-  fs::remove_all(dir);
 }
 
 TEST(ReportPlots, RowsOnlyWithoutTrajectoryData) {
   SKIP_WITHOUT_MATPLOTLIB();
-  const fs::path dir = fresh_copy();
+  const FixtureCopy copy;
+  const fs::path& dir = copy.path;
   fs::remove_all(dir / "data");
   ScopedEnvironment system_python("DEMCHECK_PYTHON", kSystemPython);
   const PlotOutcome plots = draw_plots(dir.string());
@@ -389,12 +398,12 @@ TEST(ReportPlots, RowsOnlyWithoutTrajectoryData) {
   const std::string html = read_text(dir / "index.html");
   EXPECT_EQ(count(html, "Picture missing: no data/index.json"), 5u);
   for (const std::string& src : image_sources(html)) EXPECT_TRUE(fs::is_regular_file(dir / src)) << src;
-  fs::remove_all(dir);
 }
 
 TEST(ReportPlots, BrokenTrajectoryIsMissingAndTheOthersAreDrawn) {
   SKIP_WITHOUT_MATPLOTLIB();
-  const fs::path dir = fresh_copy();
+  const FixtureCopy copy;
+  const fs::path& dir = copy.path;
   for (const char* code : {"solver", "lammps"})
     std::ofstream(dir / "data" / "stack" / code / "hooke_5_spheres.csv") << "t,body,x\nnot,a,number\n";
   fs::remove(dir / "data" / "rolling" / "lammps" / "hooke_v0_1.csv");  // one code of three
@@ -413,7 +422,6 @@ TEST(ReportPlots, BrokenTrajectoryIsMissingAndTheOthersAreDrawn) {
   EXPECT_NE(manifest.at("missing")[0].at("reason").get<std::string>().find("failed"), std::string::npos);
   EXPECT_EQ(drawn.size(), kFixtureTests.size() - 1);
   EXPECT_NE(rolling_caption.find("does not exist"), std::string::npos) << rolling_caption;
-  fs::remove_all(dir);
 }
 
 }  // namespace

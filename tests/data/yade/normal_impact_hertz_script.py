@@ -3,7 +3,7 @@
 import json
 OUTPUT_FILE = 'trajectories.bin'
 SCENES = json.loads(r'''
-[{"settings": {"damping":"en","dt":0.0001,"extent":9.195,"gamma":0.0,"gravity":[0.0,0.0,0.0],"gravity_start_step":-1,"law":"mindlin","moments":false,"offset":[3.065,0.0,0.0],"plate":"wall","record_every":10,"settle_damping":0.0,"settle_steps":0,"steps":300},
+[{"settings": {"damping":"en","dt":0.0001,"extent":9.195,"frame_every":10,"gamma":0.0,"gravity":[0.0,0.0,0.0],"gravity_start_step":-1,"law":"mindlin","moments":false,"offset":[3.065,0.0,0.0],"plate":"wall","record_every":10,"settle_damping":0.0,"settle_steps":0,"steps":300,"track_sliding":false},
  "cases": [
   {"bodies":[{"angular_velocity":[0.0,0.0,0.0],"fixed":false,"mass":1.0,"name":"left","position":[0.0,0.0,-0.5025],"radius":0.5,"shape":"sphere","velocity":[0.0,0.0,1.0]},{"angular_velocity":[0.0,0.0,0.0],"fixed":false,"mass":1.0,"name":"right","position":[0.0,0.0,0.5025],"radius":0.5,"shape":"sphere","velocity":[0.0,0.0,-1.0]}],"index":0,"label":"e=0.500","law":"mindlin","materials":[{"friction":0.3,"poisson":0.3,"young":500000.0},{"friction":0.3,"poisson":0.3,"young":500000.0}],"pairs":[{"a":0,"b":1,"en":0.5,"plate_index":-1}]},
   {"bodies":[{"angular_velocity":[0.0,0.0,0.0],"fixed":false,"mass":1.0,"name":"left","position":[0.0,0.0,-0.5025],"radius":0.5,"shape":"sphere","velocity":[0.0,0.0,1.0]},{"angular_velocity":[0.0,0.0,0.0],"fixed":false,"mass":1.0,"name":"right","position":[0.0,0.0,0.5025],"radius":0.5,"shape":"sphere","velocity":[0.0,0.0,-1.0]}],"index":1,"label":"e=1.000","law":"mindlin","materials":[{"friction":0.3,"poisson":0.3,"young":500000.0},{"friction":0.3,"poisson":0.3,"young":500000.0}],"pairs":[{"a":0,"b":1,"en":1.0,"plate_index":-1}]}
@@ -97,7 +97,7 @@ def run_scene(entry):
     state = {'launch': 0}
     seen = set()
     gravity = v3(sc['gravity'])
-    every, steps, gstart = sc['record_every'], sc['steps'], sc['gravity_start_step']
+    every, steps, gstart = sc['frame_every'], sc['steps'], sc['gravity_start_step']
     pair_of = {}
     for k, c in enumerate(cases):
         for p in c['pairs']:
@@ -142,6 +142,18 @@ def run_scene(entry):
             counted[0] = real
             contacts_by_case(True)
 
+    def sliding_of(ph):
+        if law == 'mindlin': return ph.isSliding
+        return ph.shearForce.norm() >= ph.tangensOfFrictionAngle * ph.normalForce.norm() * (1 - 1e-6)
+
+    stuck = set()     # (id1, id2) of contacts not sliding at some step since the last frame
+
+    def slide():
+        # thinned frames: a frame's sliding flag must hold for every step since the previous frame
+        for i in O.interactions:
+            if i.isReal and not sliding_of(i.phys):
+                stuck.add((i.id1, i.id2))
+
     def rec():
         n = O.iter - state['launch']
         if n % every and n != steps:
@@ -169,17 +181,17 @@ def run_scene(entry):
                 fc = nrm * (-ph.adhesionForce) if law == 'mindlin' and sc['gamma'] > 0 else Vector3(0, 0, 0)
                 ft = ph.shearForce * flip
                 if law == 'mindlin':
-                    rt = ph.momentBend * (-flip); st_ = ph.momentTwist * (-flip); sliding = ph.isSliding
+                    rt = ph.momentBend * (-flip); st_ = ph.momentTwist * (-flip)
                 elif law == 'cohfrict':
                     rt = ph.moment_bending * (-flip); st_ = ph.moment_twist * (-flip)
-                    sliding = ph.shearForce.norm() >= ph.tangensOfFrictionAngle * ph.normalForce.norm() * (1 - 1e-6)
                 else:
                     rt = Vector3(0, 0, 0); st_ = Vector3(0, 0, 0)
-                    sliding = ph.shearForce.norm() >= ph.tangensOfFrictionAngle * ph.normalForce.norm() * (1 - 1e-6)
+                sliding = sliding_of(ph) and (i.id1, i.id2) not in stuck
                 buf += [float(ba), float(bb), g.penetrationDepth]
                 buf.extend(nrm); buf.extend(fn); buf.extend(fc); buf.extend(ft); buf.extend(rt); buf.extend(st_)
                 buf.append(1.0 if sliding else 0.0)
             OUT.write(struct.pack('<%dd' % len(buf), *buf))
+        stuck.clear()
 
     loop = [ForceResetter(),
             InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb(), Bo1_Facet_Aabb()]),
@@ -189,6 +201,7 @@ def run_scene(entry):
     O.engines = loop + [newton]
     globals()['REC'] = rec
     globals()['CFG'] = cfg
+    globals()['SLIDE'] = slide
     if sc['settle_steps'] > 0:
         if gstart < 0: newton.gravity = gravity
         newton.damping = sc['settle_damping']
@@ -216,10 +229,13 @@ def run_scene(entry):
     # forces belong to the same step. A PyRunner call costs ~70 us, so it fires every record_every
     # steps only, and O.run is split where gravity switches on and before an off-period last step.
     # After the launch, per-pair settings of new contacts are checked every record_every steps too.
+    # With thinned frames (frame_every > the scenario's record_every) a light per-step runner keeps
+    # the sliding flag exact: it only notes contacts that stick, at ~1 us per contact.
     recorder = PyRunner(iterPeriod=every, initRun=True, command='REC()')
     if needs_config:
         loop[-1] = PyRunner(iterPeriod=every, initRun=True, command='CFG()')
-    O.engines = loop + [recorder, newton]
+    slider = [PyRunner(iterPeriod=1, initRun=True, command='SLIDE()')] if sc['track_sliding'] else []
+    O.engines = loop + slider + [recorder, newton]
     last_regular = steps - steps % every
     stops = sorted(set([x for x in (gstart,) if 0 < x <= last_regular] + [last_regular + 1]))
     done = 0
@@ -230,7 +246,7 @@ def run_scene(entry):
             newton.gravity = gravity
     if last_regular != steps:
         O.run(steps - done, True)
-        O.engines = loop + [PyRunner(iterPeriod=1, initRun=True, command='REC()'), newton]
+        O.engines = loop + slider + [PyRunner(iterPeriod=1, initRun=True, command='REC()'), newton]
         O.run(1, True)
 
 for sc in SCENES:
