@@ -109,8 +109,7 @@ std::vector<RunSummary> HistoryDb::list_runs() const {
     index[summary.id] = runs.size();
     runs.push_back(std::move(summary));
   }
-  Statement counts(db_, path_,
-                   "SELECT run_id, status, COUNT(*) FROM rows GROUP BY run_id, status");
+  Statement counts(db_, path_, "SELECT run_id, status, COUNT(*) FROM rows GROUP BY run_id, status");
   while (counts.step()) {
     auto it = index.find(counts.integer(0));
     if (it != index.end())
@@ -125,10 +124,9 @@ void HistoryDb::require_run(long id) const {
   if (s.step()) return;
   Statement range(db_, path_, "SELECT COUNT(*), MIN(id), MAX(id) FROM runs");
   range.step();
-  const std::string runs = range.integer(0) == 0
-                               ? "it has no runs yet"
-                               : "runs: " + std::to_string(range.integer(1)) + ".." +
-                                     std::to_string(range.integer(2));
+  const std::string runs = range.integer(0) == 0 ? "it has no runs yet"
+                                                 : "runs: " + std::to_string(range.integer(1)) +
+                                                       ".." + std::to_string(range.integer(2));
   fail(path_, "no run with id " + std::to_string(id) + "; " + runs);
 }
 
@@ -140,9 +138,11 @@ RunSummary HistoryDb::run(long id) const {
   s.bind(1, id);
   s.step();
   summary.info = info_from(path_, id, s.text(0));
-  Statement counts(db_, path_, "SELECT status, COUNT(*) FROM rows WHERE run_id = ?1 GROUP BY status");
+  Statement counts(db_, path_,
+                   "SELECT status, COUNT(*) FROM rows WHERE run_id = ?1 GROUP BY status");
   counts.bind(1, id);
-  while (counts.step()) summary.counts_by_status[counts.text(0)] = static_cast<int>(counts.integer(1));
+  while (counts.step())
+    summary.counts_by_status[counts.text(0)] = static_cast<int>(counts.integer(1));
   return summary;
 }
 

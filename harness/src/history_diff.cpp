@@ -68,8 +68,10 @@ void classify(const Row& a, const Row& b, RunDiff& d) {
     d.gained.push_back({a, b, status_change(a, b)});
   else if (std::isfinite(a.tol) || std::isfinite(b.tol)) {
     std::string why = moved_beyond_tol(a, b);
-    if (why.empty()) ++d.unchanged;
-    else d.moved.push_back({a, b, why});
+    if (why.empty())
+      ++d.unchanged;
+    else
+      d.moved.push_back({a, b, why});
   } else if (same_value(a.value, b.value)) {
     ++d.unchanged;
   } else {

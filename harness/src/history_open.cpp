@@ -2,7 +2,9 @@
 // another program's database or another schema; creating the schema in an empty file.
 #include "demcheck/harness/history.h"
 
+#include <chrono>
 #include <filesystem>
+#include <thread>
 #include <utility>
 
 #include "history_sqlite.h"
@@ -14,6 +16,7 @@ using namespace history_detail;
 
 // A second nightly run on the same file waits this long for the first one's commit.
 constexpr int busy_timeout_ms = 60'000;
+constexpr auto open_retry_pause = std::chrono::milliseconds(10);
 constexpr const char* application_name = "demcheck-history";
 
 // No values in here: the schema only. `rows` is an SQLite keyword that is allowed as a name.
@@ -81,8 +84,9 @@ void create_schema(sqlite3* db, const std::string& path) {
   if (!table_names(db, path).empty()) return;  // the other run won; rolled back (nothing done)
   exec(db, path, schema_sql);
   Statement meta(db, path, "INSERT INTO meta(key, value) VALUES(?1, ?2)");
-  for (const auto& [key, value] : {std::pair<std::string, std::string>{"application", application_name},
-                                   {"schema", std::to_string(history_schema)}}) {
+  for (const auto& [key, value] :
+       {std::pair<std::string, std::string>{"application", application_name},
+        {"schema", std::to_string(history_schema)}}) {
     meta.bind(1, key);
     meta.bind(2, value);
     meta.step();
@@ -107,7 +111,8 @@ void validate(sqlite3* db, const std::string& path, const std::vector<std::strin
   std::string application;
   try {
     application = meta_value(db, path, "application");
-  } catch (const HistoryError& e) {
+  } catch (const SqliteFailure& e) {  // e.g. "no such column: key"; a busy file is retried
+    if (e.code != SQLITE_ERROR) throw;
     fail(path, foreign + "its meta table is not demcheck's: " + e.what() + ")");
   }
   if (application != application_name)
@@ -116,9 +121,10 @@ void validate(sqlite3* db, const std::string& path, const std::vector<std::strin
   const int schema = user_version(db, path);
   const std::string ours = "this demcheck reads schema " + std::to_string(history_schema);
   if (schema < history_schema)
-    fail(path, "written by schema " + std::to_string(schema) + "; " + ours +
-                   " and does not convert old databases: keep the old file for the demcheck that "
-                   "wrote it, and start a new database (another file name, or move this one aside)");
+    fail(path,
+         "written by schema " + std::to_string(schema) + "; " + ours +
+             " and does not convert old databases: keep the old file for the demcheck that "
+             "wrote it, and start a new database (another file name, or move this one aside)");
   if (schema > history_schema)
     fail(path, "written by schema " + std::to_string(schema) + "; " + ours +
                    ": read it with the newer demcheck that wrote it, or start a new database "
@@ -140,8 +146,8 @@ void open_schema(sqlite3* db, const std::string& path) {
   try {
     tables = table_names(db, path);  // the first read of the file
   } catch (const SqliteFailure& e) {
-    if (e.code == SQLITE_NOTADB) fail(path, std::string("not an SQLite database (") +
-                                                sqlite3_errstr(SQLITE_NOTADB) + ")");
+    if (e.code == SQLITE_NOTADB)
+      fail(path, std::string("not an SQLite database (") + sqlite3_errstr(SQLITE_NOTADB) + ")");
     throw;
   }
   if (tables.empty()) {
@@ -152,6 +158,22 @@ void open_schema(sqlite3* db, const std::string& path) {
   // A copy made with journal_mode=DELETE, say: back to WAL, so readers never block the writer.
   Statement mode(db, path, "PRAGMA journal_mode");
   if (mode.step() && mode.text(0) != "wal") exec(db, path, "PRAGMA journal_mode = WAL");
+}
+
+// Switching an empty file to WAL while another process creates the same database can fail with
+// SQLITE_BUSY at once, without SQLite's busy handler; opening is idempotent, so wait and retry.
+void open_schema_waiting(sqlite3* db, const std::string& path) {
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(busy_timeout_ms);
+  for (;;) {
+    try {
+      return open_schema(db, path);
+    } catch (const SqliteFailure& e) {
+      const bool busy = e.code == SQLITE_BUSY || e.code == SQLITE_LOCKED;
+      if (!busy || std::chrono::steady_clock::now() > deadline) throw;
+    }
+    std::this_thread::sleep_for(open_retry_pause);
+  }
 }
 
 }  // namespace
@@ -166,7 +188,7 @@ HistoryDb::HistoryDb(const std::string& path) : path_(path) {
   }
   try {
     sqlite3_busy_timeout(db_, busy_timeout_ms);
-    open_schema(db_, path_);
+    open_schema_waiting(db_, path_);
   } catch (...) {  // the destructor does not run for a constructor that throws
     sqlite3_close(db_);
     throw;

@@ -23,8 +23,8 @@ struct SqliteFailure : HistoryError {
   throw HistoryError(path + ": " + what);
 }
 
-[[noreturn]] inline void fail_sqlite(sqlite3* db, const std::string& path,
-                                     const std::string& doing, int rc) {
+[[noreturn]] inline void fail_sqlite(sqlite3* db, const std::string& path, const std::string& doing,
+                                     int rc) {
   throw SqliteFailure(path + ": " + doing + ": " + sqlite3_errmsg(db), rc & 0xff);
 }
 
@@ -40,8 +40,8 @@ class Statement {
   Statement& operator=(const Statement&) = delete;
 
   void bind(int i, const std::string& text) {
-    check(sqlite3_bind_text(stmt_, i, text.data(), static_cast<int>(text.size()),
-                            SQLITE_TRANSIENT));
+    check(
+        sqlite3_bind_text(stmt_, i, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT));
   }
   // NaN is stored as NULL (SQL has no NaN); infinities are stored as REAL.
   void bind(int i, double x) {
@@ -68,9 +68,8 @@ class Statement {
     return p ? std::string(reinterpret_cast<const char*>(p), sqlite3_column_bytes(stmt_, col)) : "";
   }
   double real(int col) {
-    return sqlite3_column_type(stmt_, col) == SQLITE_NULL
-               ? std::numeric_limits<double>::quiet_NaN()
-               : sqlite3_column_double(stmt_, col);
+    return sqlite3_column_type(stmt_, col) == SQLITE_NULL ? std::numeric_limits<double>::quiet_NaN()
+                                                          : sqlite3_column_double(stmt_, col);
   }
   long integer(int col) { return static_cast<long>(sqlite3_column_int64(stmt_, col)); }
   std::string blob(int col) {

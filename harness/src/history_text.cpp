@@ -11,8 +11,8 @@ namespace demcheck {
 namespace {
 
 // Statuses in the order the run list shows them; others follow alphabetically.
-const std::vector<std::string> status_order = {"pass", "fail", "failed", "expected_divergence",
-                                               "info", "unavailable"};
+const std::vector<std::string> status_order = {
+    "pass", "fail", "failed", "expected_divergence", "info", "unavailable"};
 
 // A section of the diff: its title and its changes (or plain rows, for appeared / vanished).
 struct Section {
@@ -23,9 +23,9 @@ struct Section {
 };
 
 std::vector<Section> sections(const RunDiff& d) {
-  return {{"moved", &d.moved, nullptr},       {"new failures", &d.new_failures, nullptr},
-          {"fixed", &d.fixed, nullptr},       {"lost", &d.lost, nullptr},
-          {"gained", &d.gained, nullptr},     {"appeared", nullptr, &d.appeared},
+  return {{"moved", &d.moved, nullptr},      {"new failures", &d.new_failures, nullptr},
+          {"fixed", &d.fixed, nullptr},      {"lost", &d.lost, nullptr},
+          {"gained", &d.gained, nullptr},    {"appeared", nullptr, &d.appeared},
           {"vanished", nullptr, &d.vanished}};
 }
 
@@ -54,9 +54,12 @@ std::string summary(const RunDiff& d) {
 std::string cell(const std::string& text) {
   std::string out;
   for (char ch : text) {
-    if (ch == '|') out += "\\|";
-    else if (ch == '\n' || ch == '\r') out += ' ';
-    else out += ch;
+    if (ch == '|')
+      out += "\\|";
+    else if (ch == '\n' || ch == '\r')
+      out += ' ';
+    else
+      out += ch;
   }
   return out;
 }
@@ -91,7 +94,8 @@ std::string diff_text(const RunDiff& d, long run_a, long run_b) {
 std::string diff_markdown(const RunDiff& d, long run_a, long run_b) {
   std::ostringstream out;
   out << "## Run " << run_a << " -> run " << run_b << ": "
-      << (d.regression() ? "**regression**" : "no regression") << "\n\n" << summary(d) << "\n";
+      << (d.regression() ? "**regression**" : "no regression") << "\n\n"
+      << summary(d) << "\n";
   for (const Section& s : sections(d)) {
     if (s.size() == 0) continue;
     out << "\n### " << s.title << " (" << s.size() << ")\n\n";
@@ -138,7 +142,8 @@ std::string history_text(const std::vector<RunSummary>& runs) {
         add(status, n);
     out << fmt::format("{:>5}  {:<20}  {:<12}  {:<{}}  {:<{}}  {:>9.1f}  {}\n", r.id,
                        r.info.started_at, r.info.commit.substr(0, 12), r.info.host, host_width,
-                       r.info.kind, kind_width, r.info.wall_seconds, counts.empty() ? "no rows" : counts);
+                       r.info.kind, kind_width, r.info.wall_seconds,
+                       counts.empty() ? "no rows" : counts);
   }
   return out.str();
 }

@@ -59,13 +59,13 @@ struct Planted {
 
 Planted planted() {
   Planted p;
-  p.a = {make_row("rolling", "v0=1", "distance", 2.5484, 1e-3, "pass"),     // moves beyond tol
-         make_row("sliding", "v0=5", "distance", 1.0, 1e-3, "pass"),        // newly fails
-         make_row("stack", "n=3", "height", 1.5, 1e-3, "fail"),             // gets fixed
-         make_row("spinning", "w0=10", "angle", 1.0, 1e-3, "pass"),         // vanishes
-         make_row("normal_impact", "e=0.50", "e_out", 0.5, 1e-3, "pass"),   // the same
+  p.a = {make_row("rolling", "v0=1", "distance", 2.5484, 1e-3, "pass"),    // moves beyond tol
+         make_row("sliding", "v0=5", "distance", 1.0, 1e-3, "pass"),       // newly fails
+         make_row("stack", "n=3", "height", 1.5, 1e-3, "fail"),            // gets fixed
+         make_row("spinning", "w0=10", "angle", 1.0, 1e-3, "pass"),        // vanishes
+         make_row("normal_impact", "e=0.50", "e_out", 0.5, 1e-3, "pass"),  // the same
          make_row("normal_impact", "e=0.50", "t_contact", 3e-4, nan, "info"),
-         make_row("cohesion", "g=1", "pull_off", 1.0, 1e-3, "pass")};       // moves within tol
+         make_row("cohesion", "g=1", "pull_off", 1.0, 1e-3, "pass")};  // moves within tol
   p.b = p.a;
   p.b[0].value = 2.5516;
   p.b[1].value = 1.5;
@@ -247,9 +247,10 @@ TEST(HistoryText, OneLinePerRunWithShortCommitAndCounts) {
   second.counts_by_status.clear();
   const std::string text = history_text({first, second});
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3) << text;  // a header and two runs
-  EXPECT_NE(text.find("    1  2026-12-13T19:15:19Z  ae825f2b9c31  ci-1  nightly      143.0  pass 2, "
-                      "fail 1, info 3, zzz 4\n"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find("    1  2026-12-13T19:15:19Z  ae825f2b9c31  ci-1  nightly      143.0  pass 2, "
+                "fail 1, info 3, zzz 4\n"),
+      std::string::npos)
       << text;
   EXPECT_EQ(text.find("ae825f2b9c31d"), std::string::npos) << text;
   EXPECT_NE(text.find("no rows"), std::string::npos) << text;

@@ -157,8 +157,8 @@ std::string read_bytes(const std::string& path) {
 TEST(HistoryDb, RoundTripsRunInfoRowsAndFiles) {
   TempDb temp("roundtrip");
   RunInfo info = make_info("nightly", "ci-1");
-  info.codes.push_back({"lammps", "naive", "LAMMPS 29 Sep 2021 - Update 2", "the naive mapping",
-                        "", 26.125});
+  info.codes.push_back(
+      {"lammps", "naive", "LAMMPS 29 Sep 2021 - Update 2", "the naive mapping", "", 26.125});
   info.codes.push_back({"yade", "", "", "YADE", "yade is not installed", 0.0});
 
   std::vector<Row> rows;
@@ -217,10 +217,9 @@ TEST(HistoryDb, ListsRunsOldestFirstWithCounts) {
   TempDb temp("list");
   HistoryDb db(temp.path());
   EXPECT_TRUE(db.list_runs().empty());
-  std::vector<Row> rows = {make_row("a", "1", "m", 1.0, 1e-3, "pass"),
-                           make_row("a", "2", "m", 2.0, 1e-3, "fail"),
-                           make_row("a", "3", "m", 3.0, nan, "info"),
-                           make_row("a", "4", "m", 4.0, 1e-3, "pass")};
+  std::vector<Row> rows = {
+      make_row("a", "1", "m", 1.0, 1e-3, "pass"), make_row("a", "2", "m", 2.0, 1e-3, "fail"),
+      make_row("a", "3", "m", 3.0, nan, "info"), make_row("a", "4", "m", 4.0, 1e-3, "pass")};
   long first = db.store_run(make_info("verify", "first"), rows, {});
   long second = db.store_run(make_info("nightly", "second"), {}, {});
   long third = db.store_run(make_info("nightly", "third"), {rows[0]}, {});
@@ -272,11 +271,13 @@ TEST(HistoryOpen, NewFileGetsTheSchemaInWalMode) {
             std::to_string(history_schema));
   EXPECT_EQ(raw_query(temp.path(), "PRAGMA user_version"), std::to_string(history_schema));
   EXPECT_EQ(raw_query(temp.path(), "PRAGMA journal_mode"), "wal");
-  EXPECT_EQ(raw_query(temp.path(), "SELECT group_concat(name, ',') FROM (SELECT name FROM "
-                                   "sqlite_master WHERE type = 'table' ORDER BY name)"),
+  EXPECT_EQ(raw_query(temp.path(),
+                      "SELECT group_concat(name, ',') FROM (SELECT name FROM "
+                      "sqlite_master WHERE type = 'table' ORDER BY name)"),
             "files,meta,rows,runs");
-  EXPECT_EQ(raw_query(temp.path(), "SELECT tbl_name FROM sqlite_master WHERE type = 'index' AND "
-                                   "name = 'rows_by_run'"),
+  EXPECT_EQ(raw_query(temp.path(),
+                      "SELECT tbl_name FROM sqlite_master WHERE type = 'index' AND "
+                      "name = 'rows_by_run'"),
             "rows");
 
   TempDb empty("empty_file");  // an existing empty file, e.g. from `touch`
@@ -301,13 +302,15 @@ TEST(HistoryOpen, ForeignDatabaseIsRefusedAndLeftAlone) {
   raw_sql(temp.path(), "CREATE TABLE orders(id); CREATE TABLE customers(name);");
   const std::string before = read_bytes(temp.path());
   const std::string message = open_error(temp.path());
-  EXPECT_EQ(message, temp.path() + ": not a demcheck history database (it has tables customers, "
-                                   "orders; no demcheck meta table)");
+  EXPECT_EQ(message, temp.path() +
+                         ": not a demcheck history database (it has tables customers, "
+                         "orders; no demcheck meta table)");
   EXPECT_EQ(read_bytes(temp.path()), before);  // no schema added, journal mode not changed
 
   TempDb other("other_meta");  // a meta table, but another program's
-  raw_sql(other.path(), "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT);"
-                        "INSERT INTO meta VALUES('application', 'photo-album');");
+  raw_sql(other.path(),
+          "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT);"
+          "INSERT INTO meta VALUES('application', 'photo-album');");
   const std::string other_message = open_error(other.path());
   EXPECT_NE(other_message.find("not a demcheck history database"), std::string::npos)
       << other_message;
@@ -326,11 +329,10 @@ TEST(HistoryOpen, OlderAndNewerSchemasAreRefusedWithAdvice) {
   TempDb older("older");
   plant_schema(older.path(), history_schema - 1);
   const std::string old_message = open_error(older.path());
-  EXPECT_EQ(old_message.rfind(older.path() + ": written by schema " +
-                                  std::to_string(history_schema - 1) + "; this demcheck reads "
-                                  "schema " + std::to_string(history_schema), 0),
-            0u)
-      << old_message;
+  const std::string old_start = older.path() + ": written by schema " +
+                                std::to_string(history_schema - 1) +
+                                "; this demcheck reads schema " + std::to_string(history_schema);
+  EXPECT_EQ(old_message.rfind(old_start, 0), 0u) << old_message;
   EXPECT_NE(old_message.find("keep the old file"), std::string::npos) << old_message;
   EXPECT_NE(old_message.find("start a new database"), std::string::npos) << old_message;
 
@@ -344,8 +346,8 @@ TEST(HistoryOpen, OlderAndNewerSchemasAreRefusedWithAdvice) {
 }
 
 TEST(HistoryOpen, MissingFolderAndFolderPathAreClearErrors) {
-  const fs::path folder = fs::temp_directory_path() /
-                          ("demcheck_history_no_such_folder_" + std::to_string(getpid()));
+  const fs::path folder =
+      fs::temp_directory_path() / ("demcheck_history_no_such_folder_" + std::to_string(getpid()));
   const std::string path = (folder / "history.sqlite").string();
   EXPECT_EQ(open_error(path), path + ": cannot open or create the history database: folder " +
                                   folder.string() + " does not exist");
@@ -413,8 +415,10 @@ TEST(HistoryCrash, KilledWriterLeavesOnlyCompleteRuns) {
     kill(child, SIGKILL);
     int status = 0;
     ASSERT_EQ(waitpid(child, &status, 0), child);
-    if (WIFSIGNALED(status)) ++killed;
-    else EXPECT_EQ(WEXITSTATUS(status), 0);
+    if (WIFSIGNALED(status))
+      ++killed;
+    else
+      EXPECT_EQ(WEXITSTATUS(status), 0);
     expect_only_complete_runs(temp.path(), runs_so_far);
     runs_so_far = HistoryDb(temp.path()).list_runs().size();
   }
@@ -442,9 +446,9 @@ TEST(HistoryConcurrency, TwoWritersAtOnceStoreTwoCompleteRuns) {
         char c;
         if (read(go[0], &c, 1) != 0) throw std::runtime_error("unexpected byte on the go pipe");
         HistoryDb db(temp.path());
-        db.store_run(make_info("nightly", hosts[i] + " rows=" +
-                                              std::to_string(concurrent_run_rows)),
-                     rows[i], {});
+        db.store_run(
+            make_info("nightly", hosts[i] + " rows=" + std::to_string(concurrent_run_rows)),
+            rows[i], {});
       });
     }
     children.push_back(child);

@@ -59,7 +59,7 @@ class HistoryDb {
                  const std::vector<StoredFile>& files);
 
   std::vector<RunSummary> list_runs() const;  // oldest first
-  // The three below throw HistoryError "no run with id N in FILE; runs: 1..7" for a missing id.
+  // The three below throw HistoryError "FILE: no run with id N; runs: 1..7" for a missing id.
   RunSummary run(long id) const;
   std::vector<Row> rows(long id) const;  // stored order; NaN (stored as NULL) reads back as NaN
   std::vector<StoredFile> files(long id) const;  // stored order
@@ -89,10 +89,10 @@ struct RunDiff {
   std::vector<RowChange> moved;         // asserted (finite tol in A or B) and moved beyond tol
   std::vector<RowChange> new_failures;  // fail/failed in B, not in A (or absent from A)
   std::vector<RowChange> fixed;         // fail/failed in A; pass/expected_divergence/info in B
-  std::vector<RowChange> lost;          // a result in A (any status but unavailable); unavailable in B
-  std::vector<RowChange> gained;        // unavailable in A; a result (not a failure) in B
-  std::vector<Row> appeared;            // in B only (and not failing)
-  std::vector<Row> vanished;            // in A only
+  std::vector<RowChange> lost;    // a result in A (any status but unavailable); unavailable in B
+  std::vector<RowChange> gained;  // unavailable in A; a result (not a failure) in B
+  std::vector<Row> appeared;      // in B only (and not failing)
+  std::vector<Row> vanished;      // in A only
   long unchanged = 0;
   long moved_info = 0;  // info rows (not asserted) whose value changed: counted, not regressions
 
