@@ -137,12 +137,12 @@ void add_range(const Section& range, std::vector<SweepPoint>& points) {
   }
 }
 
-void add_ranges(const Section& sweep, const toml::node& node, std::vector<SweepPoint>& points) {
+void add_ranges(const Section& sweep, const char* name, const toml::node& node, std::vector<SweepPoint>& points) {
   const Reader& reader = sweep.reader();
   const toml::array& array =
-      reader.array(node, sweep.key("ranges"), "a non-empty array of { from, to, step } tables");
+      reader.array(node, sweep.key(name), "a non-empty array of { from, to, step } tables");
   for (std::size_t k = 0; k < array.size(); ++k) {
-    const std::string key = fmt::format("{}[{}]", sweep.key("ranges"), k);
+    const std::string key = fmt::format("{}[{}]", sweep.key(name), k);
     add_range(Section(reader, reader.table(array[k], key), key), points);
   }
 }
@@ -186,10 +186,10 @@ std::optional<Sweep> read_sweep(const Section& root, bool nightly) {
   std::vector<SweepPoint> points;
   if (const toml::node* values = s->find("values")) add_values(*s, *values, points);
   if (s->has("linspace")) add_linspace(s->section("linspace"), points);
-  if (const toml::node* ranges = s->find("ranges")) add_ranges(*s, *ranges, points);
+  if (const toml::node* ranges = s->find("ranges")) add_ranges(*s, "ranges", *ranges, points);
   // Finer sweeps (near a threshold) that only the nightly run adds; always validated.
   std::vector<SweepPoint> nightly_points;
-  if (const toml::node* ranges = s->find("nightly_ranges")) add_ranges(*s, *ranges, nightly_points);
+  if (const toml::node* ranges = s->find("nightly_ranges")) add_ranges(*s, "nightly_ranges", *ranges, nightly_points);
   if (nightly) points.insert(points.end(), nightly_points.begin(), nightly_points.end());
   if (points.empty()) {
     root.reader().fail(s->line(), "sweep", "expected at least one of values, linspace, ranges");
