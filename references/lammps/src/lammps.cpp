@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -128,6 +129,14 @@ std::vector<RunOutput> run_group(const std::vector<Case>& group, const Reference
     }
     o.wall_seconds = share;
   }
+  // The dumps (up to ~100 MB a sweep) are kept only when a case could not be read from them; the
+  // deck and the logs always stay.
+  if (std::all_of(out.begin(), out.end(), [](const RunOutput& o) { return o.status != "failed"; }))
+    for (std::size_t b = 0; b < layout.blocks.size(); ++b) {
+      std::error_code ignored;
+      fs::remove(dir / fmt::format("atoms_{}.dump", b), ignored);
+      fs::remove(dir / fmt::format("pairs_{}.dump", b), ignored);
+    }
   return out;
 }
 

@@ -2,6 +2,7 @@
 // Several YADE processes may run at once: each binds its TCP console (9000+) and XML-RPC (21000+)
 // ports by trying the next port when one is taken (yade/remote.py), measured with two at once
 // (9000/21000 and 9001/21001); so no lock is needed.
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -97,6 +98,10 @@ std::vector<RunOutput> run_group(const std::vector<Case>& group, const Reference
     }
     out[k].trajectory = parsed.trajectories[k];
   }
+  // The raw output (up to ~200 MB a sweep) is kept only when a case could not be read from it; the
+  // script and the log always stay.
+  if (std::all_of(out.begin(), out.end(), [](const RunOutput& o) { return o.status != "failed"; }))
+    fs::remove(output, ec);
   return out;
 }
 
