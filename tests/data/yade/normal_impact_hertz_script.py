@@ -20,6 +20,11 @@ FIRST_CHECKED_STEPS = 10
 
 def v3(x): return Vector3(x[0], x[1], x[2])
 
+# A Vector3's components as a tuple. Not list.extend(v) or tuple(v): minieigen's Vector3 has no
+# __iter__, so those index until IndexError, ~6 us a vector against ~0.5 us here (measured); the
+# recorder converts ~20 vectors per case and frame.
+def xyz(v): return (v[0], v[1], v[2])
+
 def make_plate(b, mat, extent, sc):
     n = v3(b['normal']); p = v3(b['position'])
     if sc['plate'] == 'wall':
@@ -166,8 +171,8 @@ def run_scene(entry):
             for bi, st in enumerate(states[k]):
                 bid = ids[k][bi]
                 f = forces.f(bid) + g_on * masses[k][bi]
-                buf.extend(st.pos if plates[k][bi] else st.pos - offsets[k])
-                buf.extend(st.vel); buf.extend(st.angVel); buf.extend(f); buf.extend(forces.t(bid))
+                buf += xyz(st.pos if plates[k][bi] else st.pos - offsets[k])
+                buf += xyz(st.vel) + xyz(st.angVel) + xyz(f) + xyz(forces.t(bid))
             for i, p in per_case[k]:
                 ba, bb = owner[i.id1][1], owner[i.id2][1]
                 if i.id1 == plate_id: ba = ids[k].index(plate_id)
@@ -188,7 +193,7 @@ def run_scene(entry):
                     rt = Vector3(0, 0, 0); st_ = Vector3(0, 0, 0)
                 sliding = sliding_of(ph) and (i.id1, i.id2) not in stuck
                 buf += [float(ba), float(bb), g.penetrationDepth]
-                buf.extend(nrm); buf.extend(fn); buf.extend(fc); buf.extend(ft); buf.extend(rt); buf.extend(st_)
+                buf += xyz(nrm) + xyz(fn) + xyz(fc) + xyz(ft) + xyz(rt) + xyz(st_)
                 buf.append(1.0 if sliding else 0.0)
             OUT.write(struct.pack('<%dd' % len(buf), *buf))
         stuck.clear()
