@@ -106,6 +106,19 @@ def run_scene(entry):
     state = {'launch': 0}
     seen = set()
     gravity = v3(sc['gravity'])
+
+    def gravity_on():
+        # One gravity for the scene: NewtonIntegrator's. Cases that differ only in gravity share a
+        # scene with each free body's weight as a permanent force instead (O.forces.f includes it,
+        # so the recorder adds newton.gravity = 0 on top).
+        if sc['uniform_gravity']:
+            newton.gravity = gravity
+            return
+        for k, c in enumerate(cases):
+            g = v3(c['gravity'])
+            for bi, b in enumerate(c['bodies']):
+                if b['shape'] != 'plate' and not b['fixed']:
+                    forces.setPermF(ids[k][bi], g * b['mass'])
     every, steps, gstart = sc['frame_every'], sc['steps'], sc['gravity_start_step']
     pair_of = {}
     for k, c in enumerate(cases):
@@ -212,7 +225,7 @@ def run_scene(entry):
     globals()['CFG'] = cfg
     globals()['SLIDE'] = slide
     if sc['settle_steps'] > 0:
-        if gstart < 0: newton.gravity = gravity
+        if gstart < 0: gravity_on()
         newton.damping = sc['settle_damping']
         # new contacts of bodies at rest appear in the first steps: check those at every step
         first = min(sc['settle_steps'], FIRST_CHECKED_STEPS)
@@ -227,12 +240,12 @@ def run_scene(entry):
                 if b['shape'] != 'plate' and not b['fixed']:
                     states[k][bi].vel = v3(b['velocity']); states[k][bi].angVel = v3(b['angular_velocity'])
     else:
-        if gstart < 0: newton.gravity = gravity
+        if gstart < 0: gravity_on()
         for k, c in enumerate(cases):
             for bi, b in enumerate(c['bodies']):
                 if b['shape'] != 'plate':
                     states[k][bi].vel = v3(b['velocity']); states[k][bi].angVel = v3(b['angular_velocity'])
-    if gstart == 0: newton.gravity = gravity
+    if gstart == 0: gravity_on()
     state['launch'] = O.iter
     # The recorder sits between the contact loop and the integrator, so a frame's positions and
     # forces belong to the same step. A PyRunner call costs ~70 us, so it fires every record_every
@@ -252,7 +265,7 @@ def run_scene(entry):
         O.run(stop - done, True)
         done = stop
         if stop == gstart:
-            newton.gravity = gravity
+            gravity_on()
     if last_regular != steps:
         O.run(steps - done, True)
         O.engines = loop + slider + [PyRunner(iterPeriod=1, initRun=True, command='REC()'), newton]

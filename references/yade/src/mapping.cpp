@@ -284,13 +284,12 @@ CaseMapping map_case(const Case& c) {
 
   const long settle_steps = std::lround(c.settle_time / c.dt);
   json spec{{"label", c.label}, {"law", out.law}, {"bodies", json::array()}, {"materials", materials},
-            {"pairs", pair_list}};
+            {"pairs", pair_list}, {"gravity", vec(c.gravity)}};
   for (const BodySpec& b : c.bodies) spec["bodies"].push_back(body_json(b));
   // Scene-level settings: cases share a scene only if all of these are equal.
   spec["scene"] = {{"law", out.law}, {"dt", c.dt}, {"steps", std::lround(c.duration / c.dt)},
                    {"settle_steps", settle_steps}, {"record_every", c.record_every},
                    {"frame_every", frame_every(c)}, {"track_sliding", frame_every(c) > c.record_every},
-                   {"gravity", vec(c.gravity)},
                    {"gravity_start_step", c.gravity_start > 0.0 ? std::lround(c.gravity_start / c.dt) : -1L},
                    {"gamma", gamma}, {"moments", out.law == "mindlin" && rolling},
                    {"damping", uses_en ? "en" : "none"},

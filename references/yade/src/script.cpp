@@ -59,7 +59,15 @@ std::string make_script(const std::vector<Case>& group) {
     json spec = m.spec;
     spec.erase("scene");
     spec["index"] = k;
-    scenes[it->second]["cases"].push_back(spec);
+    // Gravity is not a scene setting: cases that differ only in it share a scene (driver.cpp).
+    json& scene = scenes[it->second];
+    if (fresh) {
+      scene["gravity"] = spec["gravity"];
+      scene["uniform_gravity"] = true;
+    } else if (scene["gravity"] != spec["gravity"]) {
+      scene["uniform_gravity"] = false;
+    }
+    scene["cases"].push_back(spec);
     reaches[it->second] = std::max(reaches[it->second], reach(group[k]));
   }
   for (std::size_t s = 0; s < scenes.size(); ++s) {
