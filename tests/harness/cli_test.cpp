@@ -1,6 +1,5 @@
 // The demcheck command as a user runs it: exit codes, what is written, and determinism.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -8,33 +7,17 @@
 #include <sstream>
 #include <string>
 
+#include "cli_helpers.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code;
-  std::string output;
-};
+using Result = demcheck::test::CliResult;
 
-// Runs the CLI with `args`, capturing stdout and stderr.
-Result demcheck(const std::string& args) {
-  const fs::path log = fs::temp_directory_path() / ("demcheck_cli_" + std::to_string(::getpid()) + ".log");
-  const std::string command = std::string(DEMCHECK_CLI) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  fs::remove(log);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
-}
+Result demcheck(const std::string& args) { return demcheck::test::run_demcheck(args); }
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("demcheck_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return demcheck::test::fresh_test_dir(name); }
 
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

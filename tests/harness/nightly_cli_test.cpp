@@ -1,8 +1,6 @@
 // `demcheck nightly`, `history`, `diff` and `report` as a user runs them, on a one-scenario folder
 // with the solver only (seconds, not the full matrix).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -10,29 +8,18 @@
 #include <sstream>
 #include <string>
 
+#include "cli_helpers.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code;
-  std::string output;
-};
+using Result = demcheck::test::CliResult;
 
-Result demcheck(const std::string& args) {
-  const fs::path log = fs::temp_directory_path() / ("demcheck_nightly_cli_" + std::to_string(::getpid()) + ".log");
-  const std::string command = std::string(DEMCHECK_CLI) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  fs::remove(log);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
-}
+Result demcheck(const std::string& args) { return demcheck::test::run_demcheck(args); }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("demcheck_nightly_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = demcheck::test::fresh_test_dir("nightly_" + name);
   fs::create_directories(dir / "scenarios");
   return dir;
 }
