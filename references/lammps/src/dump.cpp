@@ -2,10 +2,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cstdlib>
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "demcheck/lammps/lammps.h"
 
@@ -13,13 +15,25 @@ namespace demcheck::lammps {
 
 namespace {
 
+// The text split into lines without copying (a dump of a 148-case sweep is ~85 MB); numbers are
+// read with std::from_chars, which rounds exactly as strtod does but skips its locale.
 struct Lines {
-  std::istringstream in;
+  std::string_view text;
+  std::size_t at = 0;
   long number = 0;
-  explicit Lines(const std::string& text) : in(text) {}
-  bool next(std::string& line) {
-    if (!std::getline(in, line)) return false;
+  explicit Lines(const std::string& t) : text(t) {}
+  bool next(std::string_view& line) {
+    if (at >= text.size()) return false;
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    line = text.substr(at, end - at);
+    at = end + 1;
     ++number;
+    return true;
+  }
+  bool next(std::string& line) {
+    std::string_view view;
+    if (!next(view)) return false;
+    line.assign(view);
     return true;
   }
   [[noreturn]] void fail(const std::string& what) const {
@@ -39,20 +53,23 @@ struct Lines {
     if (end == line.c_str()) fail("expected an integer, got \"" + line + "\"");
     return v;
   }
-  std::vector<double> numbers(std::size_t count) {
-    std::string line;
+  // Exactly `count` numbers of the next line into `v` (reused between lines).
+  void numbers(std::size_t count, std::vector<double>& v) {
+    std::string_view line;
     if (!next(line)) fail("unexpected end of a frame");
-    std::vector<double> v;
-    v.reserve(count);
-    const char* p = line.c_str();
+    v.clear();
+    const char* p = line.data();
+    const char* const last = line.data() + line.size();
     while (v.size() < count) {
-      char* end = nullptr;
-      const double x = std::strtod(p, &end);
-      if (end == p) fail(fmt::format("expected {} numbers, got \"{}\"", count, line));
+      while (p < last && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
+      if (p < last && *p == '+') ++p;  // strtod accepts a leading '+', from_chars does not
+      double x = 0.0;
+      const auto [end, error] = std::from_chars(p, last, x);
+      if (error != std::errc() || end == p)
+        fail(fmt::format("expected {} numbers, got \"{}\"", count, std::string(line)));
       v.push_back(x);
       p = end;
     }
-    return v;
   }
 };
 
@@ -108,8 +125,9 @@ std::vector<DumpFrame> parse_atom_dump(const std::string& text) {
         wall_flags.push_back(static_cast<int>(k));  // [2], [3], [4] follow: the force on the atom
     DumpFrame frame;
     frame.step = h.step;
+    std::vector<double> n;
     for (long r = 0; r < h.rows; ++r) {
-      const std::vector<double> n = lines.numbers(h.columns.size());
+      lines.numbers(h.columns.size(), n);
       auto vec = [&](int c) { return Vec3(n[c], n[c + 1], n[c + 2]); };
       AtomRow row;
       row.id = static_cast<int>(n[id]);
@@ -142,8 +160,9 @@ void parse_pair_dump(const std::string& text, std::vector<DumpFrame>& frames) {
     const auto it = index.find(h.step);
     if (it == index.end()) lines.fail(fmt::format("pair frame at step {} has no atom frame", h.step));
     std::vector<PairRow> pairs;
+    std::vector<double> n;
     for (long r = 0; r < h.rows; ++r) {
-      const std::vector<double> n = lines.numbers(6);
+      lines.numbers(6, n);
       pairs.push_back({static_cast<int>(n[0]), static_cast<int>(n[1]), n[2], Vec3(n[3], n[4], n[5])});
     }
     frames[it->second].pairs = std::move(pairs);
