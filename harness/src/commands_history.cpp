@@ -39,21 +39,58 @@ std::string image_cell(const std::string& prefix, const std::string& file) {
                      escape_markup(file), escape_markup(file));
 }
 
-// The diff page: the sections of diff_markdown as preformatted text, then each picture of either
-// run, side by side (run A left, run B right).
+std::string cells(const Row& r) {
+  return "<td>" + escape_markup(r.test) + "</td><td>" + escape_markup(r.case_label) + "</td><td>" +
+         escape_markup(r.model) + "</td><td>" + escape_markup(code_label(r.code, r.variant)) + "</td><td>" +
+         escape_markup(r.metric) + "</td><td>" + escape_markup(r.reference) + "</td>";
+}
+
+constexpr const char* kDiffHeader =
+    "<tr><th>test</th><th>case</th><th>model</th><th>code</th><th>metric</th><th>reference</th>";
+
+std::string change_table(const std::string& title, const std::vector<RowChange>& changes) {
+  if (changes.empty()) return "";
+  std::string html = fmt::format("<h2>{} ({})</h2>\n<table class=\"rows\">{}<th>run A</th><th>run B</th><th>why</th>"
+                                 "</tr>\n", escape_markup(title), changes.size(), kDiffHeader);
+  for (const RowChange& c : changes)
+    html += "<tr>" + cells(c.after) + "<td>" + (c.has_before ? escape_markup(format_number(c.before.value)) : "-") +
+            " (" + escape_markup(c.has_before ? c.before.status : "absent") + ")</td><td>" +
+            escape_markup(format_number(c.after.value)) + " (" + escape_markup(c.after.status) + ")</td><td>" +
+            escape_markup(c.why) + "</td></tr>\n";
+  return html + "</table>\n";
+}
+
+std::string row_table(const std::string& title, const std::vector<Row>& rows) {
+  if (rows.empty()) return "";
+  std::string html = fmt::format("<h2>{} ({})</h2>\n<table class=\"rows\">{}<th>value</th><th>status</th></tr>\n",
+                                 escape_markup(title), rows.size(), kDiffHeader);
+  for (const Row& r : rows)
+    html += "<tr>" + cells(r) + "<td>" + escape_markup(format_number(r.value)) + "</td><td>" + escape_markup(r.status) +
+            "</td></tr>\n";
+  return html + "</table>\n";
+}
+
+// The diff page: the summary, one table per non-empty section of RunDiff, then each picture of
+// either run side by side (run A left, run B right).
 void write_diff_html(const std::string& path, const RunDiff& d, long a, long b, const std::string& folder_a,
                      const std::string& folder_b, const std::vector<std::string>& pictures) {
+  const std::string text = diff_text(d, a, b);
+  const std::string summary = text.substr(0, text.find("\n\n"));
   std::string html = fmt::format(
       "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>demcheck diff {} {}</title>"
-      "<style>body{{font-family:sans-serif;margin:1.5em}}pre{{background:#f6f6f6;padding:1em;overflow-x:auto}}"
-      "table{{width:100%;table-layout:fixed}}td{{vertical-align:top}}</style></head><body>\n"
-      "<h1>demcheck diff: run {} &rarr; run {}</h1>\n<p>{}</p>\n<pre>{}</pre>\n<h2>Pictures (run {} left, run {} "
-      "right)</h2>\n",
-      a, b, a, b, d.regression() ? "<strong>Regression</strong>" : "No regression", escape_markup(diff_text(d, a, b)), a,
-      b);
+      "<style>body{{font-family:sans-serif;margin:1.5em}}pre{{background:#f6f6f6;padding:1em}}"
+      "table.rows{{border-collapse:collapse;font-size:90%}}table.rows td,table.rows th{{border:1px solid #ccc;"
+      "padding:2px 6px;text-align:left}}table.pics{{width:100%;table-layout:fixed}}td{{vertical-align:top}}"
+      "</style></head><body>\n<h1>demcheck diff: run {} &rarr; run {}</h1>\n<p><strong>{}</strong></p>\n<pre>{}</pre>\n",
+      a, b, a, b, d.regression() ? "Regression" : "No regression", escape_markup(summary));
+  html += change_table("new failures", d.new_failures) + change_table("moved beyond the tolerance", d.moved) +
+          change_table("lost (now unavailable)", d.lost) + change_table("fixed", d.fixed) +
+          change_table("gained (now available)", d.gained) + row_table("vanished", d.vanished) +
+          row_table("appeared", d.appeared);
+  html += fmt::format("<h2>Pictures (run {} left, run {} right)</h2>\n", a, b);
   if (pictures.empty()) html += "<p>No pictures: plot.py drew none for either run.</p>\n";
   for (const std::string& file : pictures)
-    html += "<h3>" + escape_markup(file) + "</h3>\n<table><tr>" + image_cell(folder_a, file) +
+    html += "<h3>" + escape_markup(file) + "</h3>\n<table class=\"pics\"><tr>" + image_cell(folder_a, file) +
             image_cell(folder_b, file) + "</tr></table>\n";
   html += "</body></html>\n";
   write_file_atomically(path, html);
@@ -87,7 +124,7 @@ int diff_command(const std::string& db_path, long run_a, long run_b, const std::
     const std::vector<Row> a = db.rows(run_a);
     const std::vector<Row> b = db.rows(run_b);
     const RunDiff d = diff_runs(a, b);
-    std::cout << diff_text(d, run_a, run_b);
+    // The page first: a reader piping the text into `head` must not lose it.
     if (!html_path.empty()) {
       const std::filesystem::path page(html_path);
       const std::filesystem::path folder = page.parent_path() / (page.stem().string() + "_files");
@@ -104,8 +141,9 @@ int diff_command(const std::string& db_path, long run_a, long run_b, const std::
       std::sort(pictures.begin(), pictures.end());
       const std::string prefix = folder.filename().string();
       write_diff_html(html_path, d, run_a, run_b, prefix + "/" + name_a, prefix + "/" + name_b, pictures);
-      std::cout << "diff page: " << html_path << "\n";
     }
+    std::cout << diff_text(d, run_a, run_b);
+    if (!html_path.empty()) std::cout << "diff page: " << html_path << "\n";
     return d.regression() ? kExitFail : 0;
   } catch (const HistoryError& e) {
     std::cerr << e.what() << "\n";
