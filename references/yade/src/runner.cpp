@@ -130,6 +130,9 @@ ReferenceCode reference_code() {
   code.version = version;
   // Scheduling hints (measured): ~1.3 s to start yade, ~11 us per case and step (engines + recorder).
   code.start_seconds = 1.3;
+  // One process per scenario: each model's cases become scenes of their own law in one script,
+  // which saves a 1.3 s start per model.
+  code.one_group_per_scenario = true;
   code.case_step_seconds = 1.1e-5;
   return code;
 }
