@@ -198,6 +198,57 @@ TEST(LammpsRun, RealLmpHonoursRestitutionForHooke) {
   EXPECT_NEAR(o.values.at("e_out"), ours.values.at("e_out"), 1e-5);
 }
 
+// Test 4 asks for every step; the deck dumps every 10th with a per-step stick average. The results
+// must be those of per-step frames: slid_throughout, e_t and omega' on angles either side of the
+// onset (61.0 deg for Hooke), against the same deck forced to dump every step (no thinning when the
+// run is not a whole number of thinned frames: duration + 1 step). (Measured from 60.8 to 61.8 deg in
+// 0.01-deg steps: no stick here is shorter than 10 steps, so the next test checks the flag itself.)
+TEST(LammpsRun, ThinnedFramesKeepTheSlidingFlagOfEveryStep) {
+  if (!real_lmp_available()) GTEST_SKIP() << "lmp not in PATH";
+  std::vector<Case> thinned = group_of(scenario("4_oblique_impact.toml"), NormalModel::hooke,
+                                       {"phi=30.0", "phi=60.9", "phi=61.0", "phi=70.0"});
+  ASSERT_EQ(thinned.size(), 4u);
+  const std::string deck = make_deck(thinned, Mapping::workaround);
+  EXPECT_NE(deck.find("fix stick_1 all ave/atom 1 10 10 v_stick_1"), std::string::npos);
+  EXPECT_NE(deck.find("dump atoms all custom 10 "), std::string::npos);
+  std::vector<Case> per_step = thinned;
+  for (Case& c : per_step) c.duration += c.dt;
+  EXPECT_EQ(make_deck(per_step, Mapping::workaround).find("ave/atom"), std::string::npos);
+  const auto a = reference_code(Mapping::workaround).run_group(thinned, {temp_dir("thinned").string(), 120.0});
+  const auto b = reference_code(Mapping::workaround).run_group(per_step, {temp_dir("per-step").string(), 120.0});
+  for (std::size_t k = 0; k < thinned.size(); ++k) {
+    ASSERT_EQ(a[k].status, "ok") << a[k].log;
+    ASSERT_EQ(b[k].status, "ok") << b[k].log;
+    EXPECT_LT(a[k].trajectory.frames.size() * 5, b[k].trajectory.frames.size());
+    const Observables oa = extract_observables(thinned[k], a[k].trajectory);
+    const Observables ob = extract_observables(per_step[k], b[k].trajectory);
+    for (const char* m : {"slid_throughout", "e_t", "omega_out"})
+      EXPECT_EQ(oa.values.at(m), ob.values.at(m)) << thinned[k].label << " " << m;
+  }
+  // Both sides of the onset are covered: the flag really decides something here.
+  const Observables first = extract_observables(thinned[0], a[0].trajectory);
+  const Observables last = extract_observables(thinned[3], a[3].trajectory);
+  EXPECT_EQ(first.values.at("slid_throughout"), 0.0);
+  EXPECT_EQ(last.values.at("slid_throughout"), 1.0);
+}
+
+// A thinned frame's f_stick_<wall> column: any stuck step since the previous frame (a positive
+// average) marks the atom stuck, which trajectory.cpp turns into sliding = false.
+TEST(LammpsDump, StickAverageColumnMarksTheAtomStuck) {
+  const std::string dump =
+      "ITEM: TIMESTEP\n10\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS mm mm mm\n0 1\n0 1\n0 1\n"
+      "ITEM: ATOMS id x y z vx vy vz omegax omegay omegaz fx fy fz tqx tqy tqz f_wall_1[1] f_wall_1[2] "
+      "f_wall_1[3] f_wall_1[4] f_stick_1\n"
+      "1 0 0 0.5 1 0 -1 0 0 0 0 0 0 0 0 0 1 -0.3 0 1 0.1\n"
+      "2 0 5 0.5 1 0 -1 0 0 0 0 0 0 0 0 0 1 -0.3 0 1 0\n";
+  const std::vector<DumpFrame> frames = parse_atom_dump(dump);
+  ASSERT_EQ(frames.size(), 1u);
+  ASSERT_EQ(frames[0].atoms.size(), 2u);
+  EXPECT_TRUE(frames[0].atoms[0].stuck);   // stuck at 1 of the 10 steps
+  EXPECT_FALSE(frames[0].atoms[1].stuck);  // slid at every step
+  EXPECT_TRUE(frames[0].atoms[0].wall_contact);
+}
+
 // Measurement over whole scenarios (slow; run with --gtest_also_run_disabled_tests): prints the
 // observables for the report in docs/references/lammps.md.
 TEST(LammpsMeasure, DISABLED_Scenarios) {

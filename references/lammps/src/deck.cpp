@@ -27,11 +27,25 @@ std::string ids(const std::vector<int>& atoms) {
 }
 
 // Per-atom columns of atoms_<b>.dump; parse_atom_dump reads them by name.
-std::string atom_columns(const detail::Block& block) {
+std::string atom_columns(const detail::Block& block, bool thinned) {
   std::string s = "id x y z vx vy vz omegax omegay omegaz fx fy fz tqx tqy tqz";
   for (std::size_t w = 0; w < block.walls.size(); ++w)
     s += fmt::format(" f_wall_{0}[1] f_wall_{0}[2] f_wall_{0}[3] f_wall_{0}[4]", w + 1);
+  if (thinned)
+    for (std::size_t w = 0; w < block.walls.size(); ++w) s += fmt::format(" f_stick_{}", w + 1);
   return s;
+}
+
+// Thinned frames: per wall, 1 at a step where the atom touches the +z wall below the Coulomb limit
+// (|F_t| < mu |F_n| (1 - 1e-6), the margin of trajectory.cpp), averaged by fix ave/atom over the
+// kMinFrameEvery steps that end at each frame; 0 means it slid (or did not touch) at every one.
+void stick_fixes(std::ostringstream& deck, const detail::Block& block) {
+  for (std::size_t w = 0; w < block.walls.size(); ++w) {
+    deck << fmt::format("variable stick_{0} atom \"f_wall_{0}[1]*(sqrt(f_wall_{0}[2]^2+f_wall_{0}[3]^2) < "
+                        "{1}*abs(f_wall_{0}[4])*(1-1e-6))\"\n",
+                        w + 1, g17(block.walls[w].frictions.front()));
+    deck << fmt::format("fix stick_{0} all ave/atom 1 {1} {1} v_stick_{0}\n", w + 1, detail::kMinFrameEvery);
+  }
 }
 
 void write_block(std::ostringstream& deck, const std::vector<Case>& group, const detail::Layout& layout,
@@ -121,7 +135,10 @@ void write_block(std::ostringstream& deck, const std::vector<Case>& group, const
     deck << "reset_timestep 0\n";
   }
   launch();
-  deck << fmt::format("dump atoms all custom {} atoms_{}.dump {}\n", first.record_every, b, atom_columns(block));
+  const int every = detail::frame_every(block, group);
+  const bool thinned = every != first.record_every;
+  if (thinned) stick_fixes(deck, block);
+  deck << fmt::format("dump atoms all custom {} atoms_{}.dump {}\n", every, b, atom_columns(block, thinned));
   deck << "dump_modify atoms format float %.12g sort id\n";
   if (block.has_pairs) {
     // Sphere pairs: atom ids and the force on the first atom (compute pair/local, same neighbour loop).

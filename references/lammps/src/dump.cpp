@@ -123,6 +123,9 @@ std::vector<DumpFrame> parse_atom_dump(const std::string& text) {
       if (h.columns[k].rfind("f_wall_", 0) == 0 && h.columns[k].size() > 3 &&
           h.columns[k].compare(h.columns[k].size() - 3, 3, "[1]") == 0)
         wall_flags.push_back(static_cast<int>(k));  // [2], [3], [4] follow: the force on the atom
+    std::vector<int> stick_columns;  // thinned frames (deck.cpp): f_stick_<wall>
+    for (std::size_t k = 0; k < h.columns.size(); ++k)
+      if (h.columns[k].rfind("f_stick_", 0) == 0) stick_columns.push_back(static_cast<int>(k));
     DumpFrame frame;
     frame.step = h.step;
     std::vector<double> n;
@@ -140,6 +143,8 @@ std::vector<DumpFrame> parse_atom_dump(const std::string& text) {
         if (n[c] != 0.0) row.wall_contact = true;
         row.wall_force += vec(c + 1);
       }
+      for (int c : stick_columns)
+        if (n[c] > 0.0) row.stuck = true;
       frame.atoms.push_back(row);
     }
     std::sort(frame.atoms.begin(), frame.atoms.end(), [](const AtomRow& a, const AtomRow& b) { return a.id < b.id; });

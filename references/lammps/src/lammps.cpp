@@ -122,6 +122,11 @@ std::vector<RunOutput> run_group(const std::vector<Case>& group, const Reference
       o.status = "ok";
       o.log = files.substr(2);
       o.warnings = case_warnings(runnable[n], mapping);
+      const detail::Block& bl = layout.blocks[block[n]];
+      if (const int every = detail::frame_every(bl, runnable); every != runnable[n].record_every)
+        o.warnings.push_back(fmt::format("LAMMPS frames every {} steps, not every {} (the per-step text dump cost "
+                                         "3 s a sweep); the sliding flag still covers every step (fix ave/atom)",
+                                         every, runnable[n].record_every));
     } catch (const std::exception& e) {
       o.status = "failed";
       o.log = fmt::format("cannot read case {} from the dumps in {}: {}{}", runnable[n].label, dir.string(), e.what(),

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "demcheck/solver/material.h"
 #include "mapping.h"
 
 namespace demcheck::lammps::detail {
@@ -85,10 +86,12 @@ Layout make_layout(const std::vector<Case>& group, Mapping mapping) {
         for (std::size_t w = 0; w < block.walls.size(); ++w)
           if (block.walls[w].coefficients == text && block.walls[w].height == height) wall = static_cast<int>(w);
         if (wall < 0) {
-          block.walls.push_back({text, height, {}});
+          block.walls.push_back({text, height, {}, {}});
           wall = static_cast<int>(block.walls.size()) - 1;
         }
         block.walls[static_cast<std::size_t>(wall)].atoms.push_back(atom.id);
+        block.walls[static_cast<std::size_t>(wall)].frictions.push_back(
+            solver::mix(c.materials.at(c.bodies[b].material), c.materials.at(c.bodies[plate].material)).friction);
       }
       block.wall_of_atom.push_back(wall);
     }
@@ -97,6 +100,18 @@ Layout make_layout(const std::vector<Case>& group, Mapping mapping) {
   }
   flush();
   return layout;
+}
+
+int frame_every(const Block& block, const std::vector<Case>& group) {
+  const Case& first = group[block.cases.front()];
+  const long steps = std::lround(first.duration / first.dt);
+  const bool finer = first.record_every < kMinFrameEvery;
+  const bool simple = !block.has_pairs && first.settle_time <= 0.0 && first.gravity_start <= 0.0;
+  const bool whole = steps % kMinFrameEvery == 0;
+  const bool one_mu = std::all_of(block.walls.begin(), block.walls.end(), [](const WallFix& w) {
+    return std::all_of(w.frictions.begin(), w.frictions.end(), [&](double mu) { return mu == w.frictions.front(); });
+  });
+  return finer && simple && whole && one_mu && !block.walls.empty() ? kMinFrameEvery : first.record_every;
 }
 
 }  // namespace demcheck::lammps::detail

@@ -17,6 +17,7 @@ struct WallFix {
   std::string coefficients;  // after `wall/gran granular`
   double height = 0.0;       // zplane lo
   std::vector<int> atoms;
+  std::vector<double> frictions;  // mu of each atom's contact with the wall (mixed), in atom order
 };
 struct GravityFix {
   Vec3 gravity = Vec3::Zero();
@@ -40,5 +41,13 @@ Layout make_layout(const std::vector<Case>& group, Mapping mapping);
 
 // The offset of case position `slot` within its block.
 Vec3 case_offset(double spacing, std::size_t slot);
+
+// Steps between the dumped frames of a block: the cases' record_every, or kMinFrameEvery when the
+// scenario asks for finer frames and the block allows thinning (sphere-wall contacts only, one mu per
+// wall, no settle or delayed gravity, a whole number of thinned frames). Thinned frames carry, per
+// wall, the fraction of the steps since the previous frame at which the atom stuck (not at the
+// Coulomb limit while touching), from `fix ave/atom`: the sliding flag still covers every step.
+constexpr int kMinFrameEvery = 10;
+int frame_every(const Block& block, const std::vector<Case>& group);
 
 }  // namespace demcheck::lammps::detail

@@ -121,7 +121,7 @@ Trajectory to_trajectory(const std::vector<Case>& group, std::size_t case_index,
         const Vec3 on_plate = -r.wall_force;
         s.normal_force = on_plate.dot(s.normal) * s.normal;
         s.tangential_force = on_plate - s.normal_force;
-        s.sliding = at_coulomb_limit(s.tangential_force, s.normal_force, friction(s.body_i, plate));
+        s.sliding = at_coulomb_limit(s.tangential_force, s.normal_force, friction(s.body_i, plate)) && !r.stuck;
         if (contact_count[k] == 0) {
           const Vec3 torque = r.torque;
           s.spinning_torque = torque.dot(s.normal) * s.normal;

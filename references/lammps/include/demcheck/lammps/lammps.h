@@ -51,6 +51,7 @@ struct AtomRow {
   Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
   bool wall_contact = false;                 // f_wall[1] of the atom's wall fix
   Vec3 wall_force = Vec3::Zero();            // force of the wall on the atom, f_wall[2..4]
+  bool stuck = false;                        // thinned frames: stuck at a step since the last frame
 };
 // One row of the `dump local` of sphere pairs: atom ids, centre distance, force on atom_1.
 struct PairRow {
