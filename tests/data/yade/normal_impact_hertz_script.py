@@ -173,6 +173,9 @@ def run_scene(entry):
                 stuck.add((i.id1, i.id2))
 
     def rec():
+        # after the launch the recorder also checks new contacts' per-pair settings: one Python call
+        # per frame instead of two (~70 us each)
+        if needs_config: cfg()
         n = O.iter - state['launch']
         if n % every and n != steps:
             return
@@ -246,12 +249,12 @@ def run_scene(entry):
     # The recorder sits between the contact loop and the integrator, so a frame's positions and
     # forces belong to the same step. A PyRunner call costs ~70 us, so it fires every record_every
     # steps only, and O.run is split where gravity switches on and before an off-period last step.
-    # After the launch, per-pair settings of new contacts are checked every record_every steps too.
+    # After the launch, per-pair settings of new contacts are checked by the recorder, every frame.
     # With thinned frames (frame_every > the scenario's record_every) a light per-step runner keeps
     # the sliding flag exact: it only notes contacts that stick, at ~1 us per contact.
     recorder = PyRunner(iterPeriod=every, initRun=True, command='REC()')
     if needs_config:
-        loop[-1] = PyRunner(iterPeriod=every, initRun=True, command='CFG()')
+        loop = loop[:-1]  # CFG(): now called by REC()
     slider = [PyRunner(iterPeriod=1, initRun=True, command='SLIDE()')] if sc['track_sliding'] else []
     O.engines = loop + slider + [recorder, newton]
     last_regular = steps - steps % every
