@@ -8,13 +8,8 @@
 // Exit codes: 0 all rows pass (or are reported), 1 a row failed or a regression, 2 bad input.
 // The commands themselves are in harness/src/commands_*.cpp.
 #include <CLI/CLI.hpp>
-#include <fmt/format.h>
 
-#include <algorithm>
-#include <chrono>
-#include <filesystem>
 #include <iostream>
-#include <map>
 
 #include "demcheck/harness/commands.h"
 #include "demcheck/harness/verify.h"
