@@ -1,6 +1,7 @@
 // Per-case outputs of `demcheck run`: the trajectory as CSV and the observables as JSON.
 #include <fmt/format.h>
 
+#include <cctype>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -11,18 +12,20 @@ namespace demcheck {
 
 namespace {
 
-std::string folder_name(const Case& c) {
-  std::string name = std::string(to_string(c.model)) + "_" + c.label;
-  for (char& ch : name)
-    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '_')) ch = '_';
-  return name;
-}
+std::string folder_name(const Case& c) { return file_slug(std::string(to_string(c.model)) + "_" + c.label); }
 
 std::string vec(const Vec3& v, int digits) {
   return fmt::format("{:.{}g},{:.{}g},{:.{}g}", v.x(), digits, v.y(), digits, v.z(), digits);
 }
 
 }  // namespace
+
+std::string file_slug(const std::string& text) {
+  std::string slug = text;
+  for (char& ch : slug)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '_')) ch = '_';
+  return slug;
+}
 
 // One row per (frame, body): t, body, position, velocity, angular velocity, force, torque.
 std::string bodies_csv(const Trajectory& t, int digits) {

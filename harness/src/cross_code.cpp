@@ -135,26 +135,22 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
       const bool whole = references[ri].one_group_per_scenario;
       if (whole) models.resize(1);
       for (NormalModel model : models) {
+        // The group: the cases of this model (of every model for one_group_per_scenario).
+        std::vector<std::size_t> indices;
         double steps = 0.0;
-        std::size_t count = 0;
-        for (const Case& c : s.cases)
-          if (whole || c.model == model) {
-            steps += case_steps(c);
-            ++count;
+        for (std::size_t k = 0; k < s.cases.size(); ++k)
+          if (whole || s.cases[k].model == model) {
+            indices.push_back(k);
+            steps += case_steps(s.cases[k]);
           }
         const double cost = references[ri].start_seconds + steps * references[ri].case_step_seconds;
         const std::string label = demcheck::code_label(references[ri].name, references[ri].variant);
         costs.push_back(cost);
-        if (options.progress) options.progress->expect(label, count, cost);
-        jobs.push_back([&, si, ri, model, whole, cost, count, label] {
+        if (options.progress) options.progress->expect(label, indices.size(), cost);
+        jobs.push_back([&, si, ri, model, whole, cost, indices, label] {
           const Scenario& sc = scenarios[si];
-          std::vector<std::size_t> indices;
           std::vector<Case> group;
-          for (std::size_t k = 0; k < sc.cases.size(); ++k)
-            if (whole || sc.cases[k].model == model) {
-              indices.push_back(k);
-              group.push_back(sc.cases[k]);
-            }
+          for (std::size_t k : indices) group.push_back(sc.cases[k]);
           CodeResults& cr = matrix[si][1 + ri];
           ReferenceContext context;
           context.timeout_seconds = options.timeout_seconds;
@@ -186,7 +182,7 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
             cr.results[indices[n]].run = std::move(outputs[n]);
             finish_case(cr.results[indices[n]], sc.cases[indices[n]]);
           }
-          if (options.progress) options.progress->done(label, count, cost);
+          if (options.progress) options.progress->done(label, indices.size(), cost);
           std::lock_guard<std::mutex> lock(time_lock);
           cr.wall_seconds += seconds;
         });

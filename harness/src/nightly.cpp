@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "demcheck/harness/results_io.h"
 #include "demcheck/harness/verify.h"
 
 namespace demcheck {
@@ -29,11 +30,9 @@ Row info_row(const Case& c, const std::string& label, const std::string& metric,
   r.value = value;
   r.expected = expected;
   r.reference = reference;
-  r.abs_err = value - expected;
-  r.rel_err = expected != 0.0 ? (value - expected) / std::abs(expected) : kNaN;
-  r.tol = kNaN;
-  r.status = "info";
+  r.tol = kNaN;  // reported, not asserted: grade makes it "info" and fills abs_err, rel_err
   r.note = note;
+  grade(r);
   return r;
 }
 

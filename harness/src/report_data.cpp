@@ -69,13 +69,6 @@ Trajectory thinned(const Trajectory& t) {
 
 }  // namespace
 
-std::string file_slug(const std::string& text) {
-  std::string slug = text;
-  for (char& ch : slug)
-    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '_')) ch = '_';
-  return slug;
-}
-
 std::string utc_timestamp() {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm utc{};

@@ -37,13 +37,13 @@ std::string atom_columns(const detail::Block& block, bool thinned) {
 }
 
 // Thinned frames: per wall, 1 at a step where the atom touches the +z wall below the Coulomb limit
-// (|F_t| < mu |F_n| (1 - 1e-6), the margin of trajectory.cpp), averaged by fix ave/atom over the
+// (|F_t| < mu |F_n| (1 - margin), the margin of trajectory.cpp), averaged by fix ave/atom over the
 // kMinFrameEvery steps that end at each frame; 0 means it slid (or did not touch) at every one.
 void stick_fixes(std::ostringstream& deck, const detail::Block& block) {
   for (std::size_t w = 0; w < block.walls.size(); ++w) {
     deck << fmt::format("variable stick_{0} atom \"f_wall_{0}[1]*(sqrt(f_wall_{0}[2]^2+f_wall_{0}[3]^2) < "
-                        "{1}*abs(f_wall_{0}[4])*(1-1e-6))\"\n",
-                        w + 1, g17(block.walls[w].frictions.front()));
+                        "{1}*abs(f_wall_{0}[4])*(1-{2}))\"\n",
+                        w + 1, g17(block.walls[w].frictions.front()), detail::kSlidingRelativeMargin);
     deck << fmt::format("fix stick_{0} all ave/atom 1 {1} {1} v_stick_{0}\n", w + 1, detail::kMinFrameEvery);
   }
 }
@@ -200,8 +200,11 @@ std::string unavailable_reason(const Case& c) {
 }
 
 std::vector<std::size_t> block_of_cases(const std::vector<Case>& group, Mapping mapping) {
-  const detail::Layout layout = detail::make_layout(group, mapping);
-  std::vector<std::size_t> block(group.size(), 0);
+  return detail::block_of_cases(detail::make_layout(group, mapping), group.size());
+}
+
+std::vector<std::size_t> detail::block_of_cases(const Layout& layout, std::size_t cases) {
+  std::vector<std::size_t> block(cases, 0);
   for (std::size_t b = 0; b < layout.blocks.size(); ++b)
     for (std::size_t k : layout.blocks[b].cases) block[k] = b;
   return block;

@@ -102,8 +102,8 @@ std::vector<RunOutput> run_group(const std::vector<Case>& group, const Reference
   const std::string files = fmt::format("; input: {}; LAMMPS log: {}", input.string(), lammps_log.string());
   if (!r.started || r.timed_out || r.exit_code != 0) return fail_all(describe_failure(r, program) + files);
 
-  const std::vector<std::size_t> block = block_of_cases(runnable, mapping);
   const detail::Layout layout = detail::make_layout(runnable, mapping);
+  const std::vector<std::size_t> block = detail::block_of_cases(layout, runnable.size());
   std::vector<std::vector<DumpFrame>> frames(layout.blocks.size());
   try {
     for (std::size_t b = 0; b < layout.blocks.size(); ++b) {
@@ -118,7 +118,7 @@ std::vector<RunOutput> run_group(const std::vector<Case>& group, const Reference
   for (std::size_t n = 0; n < runnable.size(); ++n) {
     RunOutput& o = out[runnable_index[n]];
     try {
-      o.trajectory = to_trajectory(runnable, n, mapping, frames[block[n]]);
+      o.trajectory = detail::to_trajectory(runnable, n, layout, frames[block[n]]);
       o.status = "ok";
       o.log = files.substr(2);
       o.warnings = case_warnings(runnable[n], mapping);

@@ -50,4 +50,14 @@ Vec3 case_offset(double spacing, std::size_t slot);
 constexpr int kMinFrameEvery = 10;
 int frame_every(const Block& block, const std::vector<Case>& group);
 
+// The Coulomb limit counts as reached within this relative margin: |F_t| >= mu |F_n| (1 - margin).
+// One value for the flag read from the dumps (trajectory.cpp) and the stick flag in the deck.
+constexpr double kSlidingRelativeMargin = 1e-6;
+
+// The layout-taking forms of block_of_cases and to_trajectory (lammps.h), for a caller that has
+// the group's layout already: it is computed once per group, not once per case.
+std::vector<std::size_t> block_of_cases(const Layout& layout, std::size_t cases);
+Trajectory to_trajectory(const std::vector<Case>& group, std::size_t case_index, const Layout& layout,
+                         const std::vector<DumpFrame>& block_frames);
+
 }  // namespace demcheck::lammps::detail

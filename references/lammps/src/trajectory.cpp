@@ -25,18 +25,20 @@ namespace demcheck::lammps {
 
 namespace {
 
-constexpr double kSlidingRelativeMargin = 1e-6;
-
 bool at_coulomb_limit(const Vec3& tangential, const Vec3& normal, double friction) {
-  return tangential.norm() >= friction * normal.norm() * (1.0 - kSlidingRelativeMargin);
+  return tangential.norm() >= friction * normal.norm() * (1.0 - detail::kSlidingRelativeMargin);
 }
 
 }  // namespace
 
 Trajectory to_trajectory(const std::vector<Case>& group, std::size_t case_index, Mapping mapping,
                          const std::vector<DumpFrame>& block_frames) {
+  return detail::to_trajectory(group, case_index, detail::make_layout(group, mapping), block_frames);
+}
+
+Trajectory detail::to_trajectory(const std::vector<Case>& group, std::size_t case_index, const Layout& layout,
+                                 const std::vector<DumpFrame>& block_frames) {
   const Case& c = group.at(case_index);
-  const detail::Layout layout = detail::make_layout(group, mapping);
   const detail::Block* block = nullptr;
   std::size_t slot = 0;
   for (const detail::Block& b : layout.blocks)

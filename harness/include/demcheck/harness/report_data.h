@@ -36,7 +36,4 @@ void write_run_json(const RunInfo& info, const std::vector<Row>& rows, const std
 void write_report_data(const std::vector<Scenario>& scenarios, const std::vector<std::vector<CodeResults>>& matrix,
                        const std::string& dir);
 
-// Every character outside [A-Za-z0-9._-] replaced by '_' (file names of the report).
-std::string file_slug(const std::string& text);
-
 }  // namespace demcheck

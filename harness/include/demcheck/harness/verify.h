@@ -30,6 +30,10 @@ constexpr int kRoundTripDigits = 17;
 std::string bodies_csv(const Trajectory& t, int digits = kRoundTripDigits);
 std::string contacts_csv(const Trajectory& t, int digits = kRoundTripDigits);
 
+// Every character outside [A-Za-z0-9._-] replaced by '_': file and folder names of `run` and of
+// the report, e.g. "hertz_e_0.500" for model hertz, case "e=0.500".
+std::string file_slug(const std::string& text);
+
 // Writes per case DIR/<model>_<label>/trajectory.csv, contacts.csv and observables.json.
 void write_case_outputs(const CaseResult& result, const std::string& dir);
 
