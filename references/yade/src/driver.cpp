@@ -176,22 +176,32 @@ def run_scene(entry):
             if i.isReal and not sliding_of(i.phys):
                 stuck.add((i.id1, i.id2))
 
-    def rec():
-        # after the launch the recorder also checks new contacts' per-pair settings: one Python call
-        # per frame instead of two (~70 us each)
+    ZERO = (0.0, 0.0, 0.0)
+    adhesion = law == 'mindlin' and sc['gamma'] > 0
+
+    def record(n):
+        # n: steps since the launch. After the launch the recorder also checks new contacts'
+        # per-pair settings, once per frame.
         if needs_config: cfg()
-        n = O.iter - state['launch']
         if n % every and n != steps:
             return
         per_case = contacts_by_case(False)
         t = n * O.dt
         g_on = newton.gravity
+        # the plate is one body shared by every case: read once a frame (~0.5 us a vector)
+        if plate_id is not None:
+            pst = O.bodies[plate_id].state
+            plate_row = (xyz(pst.pos) + xyz(pst.vel) + xyz(pst.angVel) + xyz(forces.f(plate_id) + g_on * 0.0)
+                         + xyz(forces.t(plate_id)))
         for k, c in enumerate(cases):
             buf = [float(c['index']), t, float(len(states[k])), float(len(per_case[k]))]
             for bi, st in enumerate(states[k]):
+                if plates[k][bi]:
+                    buf += plate_row
+                    continue
                 bid = ids[k][bi]
                 f = forces.f(bid) + g_on * masses[k][bi]
-                buf += xyz(st.pos if plates[k][bi] else st.pos - offsets[k])
+                buf += xyz(st.pos - offsets[k])
                 buf += xyz(st.vel) + xyz(st.angVel) + xyz(f) + xyz(forces.t(bid))
             for i, p in per_case[k]:
                 ba, bb = owner[i.id1][1], owner[i.id2][1]
@@ -203,17 +213,17 @@ def run_scene(entry):
                 ph, g = i.phys, i.geom
                 fn = ph.normalForce * flip
                 nrm = g.normal * flip
-                fc = nrm * (-ph.adhesionForce) if law == 'mindlin' and sc['gamma'] > 0 else Vector3(0, 0, 0)
+                fc = xyz(nrm * (-ph.adhesionForce)) if adhesion else ZERO
                 ft = ph.shearForce * flip
-                if law == 'mindlin':
-                    rt = ph.momentBend * (-flip); st_ = ph.momentTwist * (-flip)
+                if law == 'mindlin' and sc['moments']:
+                    moments = xyz(ph.momentBend * (-flip)) + xyz(ph.momentTwist * (-flip))
                 elif law == 'cohfrict':
-                    rt = ph.moment_bending * (-flip); st_ = ph.moment_twist * (-flip)
+                    moments = xyz(ph.moment_bending * (-flip)) + xyz(ph.moment_twist * (-flip))
                 else:
-                    rt = Vector3(0, 0, 0); st_ = Vector3(0, 0, 0)
+                    moments = ZERO + ZERO
                 sliding = sliding_of(ph) and (i.id1, i.id2) not in stuck
                 buf += [float(ba), float(bb), g.penetrationDepth]
-                buf += xyz(nrm) + xyz(fn) + xyz(fc) + xyz(ft) + xyz(rt) + xyz(st_)
+                buf += xyz(nrm) + xyz(fn) + fc + xyz(ft) + moments
                 buf.append(1.0 if sliding else 0.0)
             OUT.write(struct.pack('<%dd' % len(buf), *buf))
         stuck.clear()
@@ -224,9 +234,8 @@ def run_scene(entry):
     if needs_config:
         loop.append(PyRunner(iterPeriod=1, initRun=True, command='CFG()'))
     O.engines = loop + [newton]
-    globals()['REC'] = rec
+    globals()['REC'] = lambda: record(O.iter - state['launch'])
     globals()['CFG'] = cfg
-    globals()['SLIDE'] = slide
     if sc['settle_steps'] > 0:
         if gstart < 0: gravity_on()
         newton.damping = sc['settle_damping']
@@ -251,28 +260,63 @@ def run_scene(entry):
     if gstart == 0: gravity_on()
     state['launch'] = O.iter
     # The recorder sits between the contact loop and the integrator, so a frame's positions and
-    # forces belong to the same step. A PyRunner call costs ~70 us, so it fires every record_every
-    # steps only, and O.run is split where gravity switches on and before an off-period last step.
-    # After the launch, per-pair settings of new contacts are checked by the recorder, every frame.
-    # With thinned frames (frame_every > the scenario's record_every) a light per-step runner keeps
-    # the sliding flag exact: it only notes contacts that stick, at ~1 us per contact.
-    recorder = PyRunner(iterPeriod=every, initRun=True, command='REC()')
-    if needs_config:
-        loop = loop[:-1]  # CFG(): now called by REC()
-    slider = [PyRunner(iterPeriod=1, initRun=True, command='SLIDE()')] if sc['track_sliding'] else []
-    O.engines = loop + slider + [recorder, newton]
-    last_regular = steps - steps % every
-    stops = sorted(set([x for x in (gstart,) if 0 < x <= last_regular] + [last_regular + 1]))
-    done = 0
-    for stop in stops:
-        O.run(stop - done, True)
-        done = stop
-        if stop == gstart:
-            gravity_on()
-    if last_regular != steps:
-        O.run(steps - done, True)
-        O.engines = loop + slider + [PyRunner(iterPeriod=1, initRun=True, command='REC()'), newton]
-        O.run(1, True)
+    # forces belong to the same step. Two ways to call it, with the same sequence of engines and
+    # so the same numbers:
+    # - a PyRunner engine every frame_every steps (O.run in batches, split where gravity switches
+    #   on and before an off-period last step). A PyRunner call costs ~80 us however little it
+    #   does (measured), so this way is kept for sparse frames.
+    # - Python stepping: O.step() (~2.5 us of overhead a step) with the integrator moved to the
+    #   front of the engines, after one step of the contact loop alone, so that every O.step()
+    #   ends on a contact loop and Python can record in between. Dense frames, and the per-step
+    #   sliding check of thinned frames, are then plain function calls.
+    def gravity_on_before(n):
+        return 0 < gstart == n
+
+    def record_with_pyrunner():
+        recorder = PyRunner(iterPeriod=every, initRun=True, command='REC()')
+        engines = (loop[:-1] if needs_config else loop) + [recorder, newton]  # CFG(): called by REC()
+        O.engines = engines
+        last_regular = steps - steps % every
+        stops = sorted(set([x for x in (gstart,) if 0 < x <= last_regular] + [last_regular + 1]))
+        done = 0
+        for stop in stops:
+            O.run(stop - done, True)
+            done = stop
+            if gravity_on_before(stop):
+                gravity_on()
+        if last_regular != steps:
+            O.run(steps - done, True)
+            O.engines = engines[:-2] + [PyRunner(iterPeriod=1, initRun=True, command='REC()'), newton]
+            O.run(1, True)
+
+    def record_by_stepping():
+        # The collider wants the integrator in O.engines: a step without it marks it dead instead.
+        contact = loop[:-1] if needs_config else loop  # CFG(): called by record()
+        O.engines = [newton] + contact
+        newton.warnNoForceReset = False  # the forces it integrates were reset in the previous O.step()
+
+        def step_of(engines):
+            for e in O.engines: e.dead = e not in engines
+            O.step()
+            for e in O.engines: e.dead = False
+
+        step_of(contact)
+        track = sc['track_sliding']
+        for n in range(steps + 1):
+            if n > 0:
+                if gravity_on_before(n):
+                    step_of([newton]); gravity_on(); step_of(contact)
+                else:
+                    O.step()
+            if track: slide()
+            if n % every == 0 or n == steps: record(n)
+
+    # Stepping costs 2.5 us x frame_every a frame against ~80 us (plus ~80 us a step for the
+    # sliding check): stepping wins below ~32 steps a frame.
+    if sc['track_sliding'] or every < 32:
+        record_by_stepping()
+    else:
+        record_with_pyrunner()
 
 for sc in SCENES:
     run_scene(sc)
