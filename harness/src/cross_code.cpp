@@ -89,6 +89,13 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
   std::vector<std::function<void()>> jobs;
   std::vector<double> costs;  // estimated seconds per job, for the order only
   std::mutex time_lock;
+  // Groups whose input another variant of the same code already runs (ReferenceCode::input_key).
+  struct CopiedGroup {
+    std::size_t scenario, from, to;  // matrix columns
+    std::vector<std::size_t> indices;
+  };
+  std::vector<CopiedGroup> copies;
+  std::map<std::string, std::size_t> column_of_input;  // scenario, code, cases and key -> column
   for (std::size_t si = 0; si < scenarios.size(); ++si) {
     const Scenario& s = scenarios[si];
     matrix[si].resize(1 + references.size());
@@ -143,6 +150,26 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
             indices.push_back(k);
             steps += case_steps(s.cases[k]);
           }
+        if (references[ri].input_key) {
+          std::vector<Case> group;
+          for (std::size_t k : indices) group.push_back(s.cases[k]);
+          std::string key;
+          try {
+            key = references[ri].input_key(group);
+          } catch (const std::exception&) {
+            key.clear();  // cannot tell: run it
+          }
+          if (!key.empty()) {
+            std::string full = fmt::format("{}\n{}\n", si, references[ri].name);
+            for (std::size_t k : indices) full += fmt::format("{} ", k);
+            full += "\n" + key;
+            const auto [found, inserted] = column_of_input.emplace(std::move(full), 1 + ri);
+            if (!inserted) {
+              copies.push_back({si, found->second, 1 + ri, indices});
+              continue;
+            }
+          }
+        }
         const double cost = references[ri].start_seconds + steps * references[ri].case_step_seconds;
         const std::string label = demcheck::code_label(references[ri].name, references[ri].variant);
         costs.push_back(cost);
@@ -197,6 +224,19 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
   std::vector<std::function<void()>> ordered;
   for (std::size_t k : order) ordered.push_back(std::move(jobs[k]));
   run_parallel(ordered, options.threads);
+  for (const CopiedGroup& copy : copies) {
+    const CodeResults& from = matrix[copy.scenario][copy.from];
+    CodeResults& to = matrix[copy.scenario][copy.to];
+    for (std::size_t k : copy.indices) {
+      to.results[k] = from.results[k];
+      to.results[k].run.wall_seconds = 0.0;
+      if (to.results[k].run.status == "unavailable") continue;
+      to.results[k].run.log = fmt::format("{} ran this input, identical line for line (the deck apart from its "
+                                          "header), so it ran once; its output: {}",
+                                          code_label(from), from.results[k].run.log);
+      to.results[k].run.warnings.push_back(fmt::format("the same input as {}, line for line: run once, its output", code_label(from)));
+    }
+  }
   return matrix;
 }
 

@@ -1,7 +1,9 @@
 // The demcheck command as a user runs it: exit codes, what is written, and determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <vector>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -125,6 +127,37 @@ TEST(Cli, TimeStepAboveAFifteenthOfTheContactTimeIsAWarning) {
   EXPECT_NE(r.output.find("warning:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("t_c/15"), std::string::npos) << r.output;
   EXPECT_NE(read(dir / "out" / "results.md").find("## Warnings"), std::string::npos);
+}
+
+// Where two variants of a code would run the same input (LAMMPS's naive mapping of Hooke is the
+// workaround's deck line for line), it runs once and both columns carry its output, saying so.
+TEST(Cli, IdenticalInputsOfTwoVariantsRunOnce) {
+  const fs::path dir = fresh_dir("identical_inputs");
+  fs::create_directories(dir / "scenarios");
+  std::string impact = kImpact;
+  impact.replace(impact.find("models = [\"hertz\"]"), 18, "models = [\"hooke\", \"hertz\"]");
+  std::ofstream(dir / "scenarios" / "impact.toml") << impact;
+  const fs::path counter = dir / "runs.txt";
+  const fs::path fake = dir / "fake-lmp";
+  std::ofstream(fake) << "#!/bin/sh\necho \"$PWD\" >> " << counter.string() << "\nexit 1\n";
+  fs::permissions(fake, fs::perms::owner_all);
+  ::setenv("DEMCHECK_LMP", fake.c_str(), 1);
+  const Result r = demcheck("verify --scenarios " + (dir / "scenarios").string() + " --codes lammps --out " +
+                            (dir / "out").string());
+  ::unsetenv("DEMCHECK_LMP");
+  EXPECT_EQ(r.exit_code, 1) << r.output;  // failed rows
+  std::istringstream runs(read(counter));
+  std::string line;
+  std::vector<std::string> folders;
+  while (std::getline(runs, line))
+    if (line.find("/out/work/") != std::string::npos) folders.push_back(line);  // not `lmp -h`
+  // hooke once (workaround), hertz twice (the naive deck differs: tsuji with e itself)
+  ASSERT_EQ(folders.size(), 3u) << read(counter);
+  EXPECT_EQ(std::count_if(folders.begin(), folders.end(),
+                          [](const std::string& f) { return f.find("lammps-naive") != std::string::npos; }),
+            1);
+  const std::string results = read(dir / "out" / "results.json");
+  EXPECT_NE(results.find("lammps ran this input, identical line for line"), std::string::npos);
 }
 
 }  // namespace

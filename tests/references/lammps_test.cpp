@@ -104,6 +104,25 @@ TEST(LammpsMapping, UnavailableCasesSayWhy) {
   EXPECT_EQ(unavailable_reason(group_of(scenario("6_rolling.toml"), NormalModel::hertz).front()), "");
 }
 
+// The naive mapping differs from the workaround only in Hertz (wall, Tsuji, Mindlin) and twisting;
+// where the decks agree line for line the harness runs them once (ReferenceCode::input_key).
+TEST(LammpsMapping, InputKeyIsEqualExactlyWhereTheDecksAre) {
+  const ReferenceCode workaround = reference_code(Mapping::workaround);
+  const ReferenceCode naive = reference_code(Mapping::naive);
+  const auto same = [&](const std::vector<Case>& g) { return workaround.input_key(g) == naive.input_key(g); };
+  const Scenario impact = scenario("3_normal_impact.toml");
+  const std::vector<Case> hooke = group_of(impact, NormalModel::hooke);
+  EXPECT_TRUE(same(hooke));
+  EXPECT_NE(workaround.input_key(hooke), "");
+  EXPECT_FALSE(same(group_of(impact, NormalModel::hertz)));
+  EXPECT_FALSE(same(group_of(scenario("7_spinning.toml"), NormalModel::hooke)));  // twisting sds / marshall
+  // the key is the deck without its header line, which names the mapping
+  const std::string deck = make_deck(hooke, Mapping::workaround);
+  EXPECT_NE(workaround.input_key(hooke).find(deck.substr(deck.find('\n') + 1)), std::string::npos);
+  // a group with nothing to run has no key: nothing to share
+  EXPECT_EQ(workaround.input_key(group_of(scenario("2_cohesion.toml"), NormalModel::hooke)), "");
+}
+
 TEST(LammpsDeck, MatchesGoldenFiles) {
   const Scenario impact = scenario("3_normal_impact.toml");
   expect_golden("normal_impact_hooke.in", make_deck(group_of(impact, NormalModel::hooke, {"e=0.500", "e=0.900"}),

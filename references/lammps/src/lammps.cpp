@@ -145,6 +145,23 @@ std::vector<RunOutput> run_group(const std::vector<Case>& group, const Reference
   return out;
 }
 
+// The deck without its header line (which names the mapping), and what the output would say
+// besides the trajectories: every case's unavailable reason and warnings.
+std::string input_key(const std::vector<Case>& group, Mapping mapping) {
+  std::vector<Case> runnable;
+  std::string key;
+  for (const Case& c : group) {
+    const std::string reason = unavailable_reason(c);
+    key += "# case " + c.label + ": " + (reason.empty() ? "runs" : reason) + "\n";
+    for (const std::string& w : case_warnings(c, mapping)) key += "# warning: " + w + "\n";
+    if (reason.empty()) runnable.push_back(c);
+  }
+  if (runnable.empty()) return "";  // nothing would run
+  const std::string deck = make_deck(runnable, mapping);
+  const auto header_end = deck.find('\n');
+  return key + (header_end == std::string::npos ? deck : deck.substr(header_end + 1));
+}
+
 std::string version() {
   const std::string program = lmp_program();
   if (find_in_path(program).empty()) return program + " not found in PATH";
@@ -183,6 +200,7 @@ ReferenceCode reference_code(Mapping mapping) {
     return run_group(group, context, mapping);
   };
   code.version = [] { return version(); };
+  code.input_key = [mapping](const std::vector<Case>& group) { return input_key(group, mapping); };
   // Scheduling hints (measured): ~0.3 s to start lmp, ~2 us per case and step with text dumps.
   code.start_seconds = 0.3;
   code.case_step_seconds = 2e-6;

@@ -32,6 +32,11 @@ struct ReferenceCode {
   // One group per scenario instead of one per model: for a code whose input barely depends on the
   // model (Bullet's rigid contact), so that it can run each distinct mapped input once.
   bool one_group_per_scenario = false;
+  // What the code would run for a group, as text (a deck without its header line), or "" if it
+  // cannot tell. Two variants of one code whose keys for a group are equal run it once: the second
+  // takes the first's outputs, with a log line saying so (LAMMPS's naive mapping of Hooke is the
+  // workaround's deck, line for line). Only a key equal in every byte counts.
+  std::function<std::string(const std::vector<Case>&)> input_key;
   // Scheduling only (results never depend on it): a group is estimated to take start_seconds +
   // (its cases' steps) x case_step_seconds; the longest groups start first. Measured on a 2-core
   // machine; rough values are fine.
