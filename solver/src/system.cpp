@@ -17,20 +17,6 @@ constexpr int kBoxCorners = 8;
 constexpr double kHertzContactTimeCoefficient = 2.87;  // t_c = 2.87 (M^2/(R E*^2 v))^(1/5)
 constexpr double kPi = 3.14159265358979323846;
 
-bool moves_freely(const Body& b) { return b.motion == Motion::free && b.shape != Shape::plate; }
-
-// A fixed, prescribed or plate body does not respond to forces: infinite mass in M.
-double response_mass(const Body& b) { return moves_freely(b) ? b.mass : kInfinity; }
-
-double contact_radius_of(const Body& b) {
-  switch (b.shape) {
-    case Shape::sphere: return b.radius;
-    case Shape::box: return b.corner_radius;
-    case Shape::plate: return kInfinity;
-  }
-  return kInfinity;
-}
-
 BodyKinematics kinematics(const Body& b) { return {b.position, b.velocity, b.angular_velocity}; }
 
 }  // namespace
@@ -54,30 +40,11 @@ System::System(std::vector<Body> bodies, Settings settings)
   const std::size_t n = bodies_.size();
   pair_laws_.resize(n * n);
   loads_.resize(n);
-  for (std::size_t a = 0; a < n; ++a) {
-    if (bodies_[a].shape == Shape::plate) bodies_[a].plate_normal.normalize();
-    for (std::size_t b = 0; b < n; ++b) {
-      if (a == b) continue;
-      const Body& i = bodies_[a];
-      const Body& j = bodies_[b];
-      PairLaw& pair = pair_laws_[a * n + b];
-      const bool plate_pair = j.shape == Shape::plate && i.shape != Shape::plate;
-      const bool sphere_pair = i.shape == Shape::sphere && j.shape == Shape::sphere;
-      if ((i.shape == Shape::box && j.shape == Shape::sphere) || (i.shape == Shape::box && j.shape == Shape::box))
-        throw std::invalid_argument("solver: box '" + i.name + "' can only touch plates, not '" + j.name + "'");
-      pair.can_touch = plate_pair || sphere_pair;
-      if (!pair.can_touch) continue;
-      pair.coefficients = mix(i.material, j.material);
-      pair.properties.young_eff = effective_young(i.material, j.material);
-      pair.properties.shear_eff = effective_shear(i.material, j.material);
-      pair.properties.radius_eff = effective_radius(contact_radius_of(i), contact_radius_of(j));
-      pair.properties.mass_eff = effective_mass(response_mass(i), response_mass(j));
-      if (!std::isfinite(pair.properties.mass_eff)) pair.properties.mass_eff = i.mass;  // two immovable bodies
-      pair.properties.restitution = pair.coefficients.restitution;
-      pair.properties.characteristic_velocity = settings_.characteristic_velocity;
-      pair.law = build_contact_law(settings_.model, pair.properties);
-    }
-  }
+  for (Body& b : bodies_)
+    if (b.shape == Shape::plate) b.plate_normal.normalize();
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b)
+      if (a != b) pair_laws_[a * n + b] = make_pair_law(bodies_[a], bodies_[b], settings_);
 }
 
 double System::inverse_inertia_scalar(int body) const {
@@ -203,11 +170,15 @@ void System::integrate() {
     if (b.shape == Shape::plate || b.motion == Motion::fixed) continue;
     if (b.motion == Motion::free) {
       b.velocity += dt * loads_[k].force / b.mass;
-      // Euler's equations in the world frame: I dw/dt = T - w x (I w).
-      const Mat3 rotation = b.orientation.toRotationMatrix();
-      const Mat3 inertia = rotation * principal_inertia(b).asDiagonal() * rotation.transpose();
-      const Vec3 gyroscopic = b.angular_velocity.cross(inertia * b.angular_velocity);
-      b.angular_velocity += dt * inertia.ldlt().solve(loads_[k].torque - gyroscopic);
+      if (b.shape == Shape::sphere) {
+        b.angular_velocity += sphere_spin_increment(loads_[k].torque, principal_inertia(b).x(), dt);
+      } else {
+        // Euler's equations in the world frame: I dw/dt = T - w x (I w).
+        const Mat3 rotation = b.orientation.toRotationMatrix();
+        const Mat3 inertia = rotation * principal_inertia(b).asDiagonal() * rotation.transpose();
+        const Vec3 gyroscopic = b.angular_velocity.cross(inertia * b.angular_velocity);
+        b.angular_velocity += dt * inertia.ldlt().solve(loads_[k].torque - gyroscopic);
+      }
     }
     b.position += dt * b.velocity;
     const double angle = b.angular_velocity.norm() * dt;

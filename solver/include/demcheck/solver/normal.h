@@ -17,6 +17,18 @@ struct NormalParameters {
   bool damping_divided_by_impact_speed = false;  // Flores: c_n = damping / v_o
 };
 
+// delta^p for the exponents the models use, by square roots where p allows it (sqrt is exact to
+// the last bit and ~4x cheaper than std::pow; the values agree with std::pow to ~1 ulp); any other
+// exponent goes to std::pow.
+inline double power(double x, double exponent) {
+  if (exponent == 0.0) return 1.0;
+  if (exponent == 1.0) return x;
+  if (exponent == 0.5) return std::sqrt(x);
+  if (exponent == 1.5) return x * std::sqrt(x);
+  if (exponent == 0.25) return std::sqrt(std::sqrt(x));
+  return std::pow(x, exponent);
+}
+
 namespace detail {
 constexpr double kPi = 3.14159265358979323846;
 // e -> 0 uses ln(eps): finite, near-critical damping instead of an infinite one (SPEC 2 "Limits").
@@ -85,8 +97,8 @@ struct NormalForce {
 inline NormalForce normal_force(const NormalParameters& p, double overlap, double normal_speed,
                                 double impact_speed, bool no_tension) {
   NormalForce f;
-  f.elastic = p.stiffness * std::pow(overlap, p.elastic_exponent);
-  double damping = p.damping * std::pow(overlap, p.damping_exponent);
+  f.elastic = p.stiffness * power(overlap, p.elastic_exponent);
+  double damping = p.damping * power(overlap, p.damping_exponent);
   if (p.damping_divided_by_impact_speed) damping /= impact_speed;
   f.dissipative = -damping * normal_speed;
   // The attractive end of a Hooke or Hertz contact keeps e' = e (SPEC 2); no_tension removes it.

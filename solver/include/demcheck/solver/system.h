@@ -10,35 +10,9 @@
 #include "demcheck/solver/geometry.h"
 #include "demcheck/solver/material.h"
 #include "demcheck/solver/models.h"
+#include "demcheck/solver/pair_law.h"
 
 namespace demcheck::solver {
-
-struct Body {
-  std::string name;
-  Shape shape = Shape::sphere;
-  Motion motion = Motion::free;
-  Material material;
-  double radius = 0.0;             // sphere [m]
-  double mass = 0.0;               // sphere, box [kg]
-  Vec3 half_extents = Vec3::Zero();  // box [m]
-  double corner_radius = 0.1;      // box: curvature radius of each corner contact [m]
-  Vec3 position = Vec3::Zero();    // centre; for a plate a point on it
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
-  Vec3 velocity = Vec3::Zero();
-  Vec3 angular_velocity = Vec3::Zero();
-  Vec3 plate_normal = Vec3::UnitZ();  // plate: unit outward normal
-};
-
-struct Settings {
-  NormalModel model = NormalModel::hooke;
-  TangentialMode tangential = TangentialMode::multistep;
-  CoulombReset coulomb_reset = CoulombReset::spring;
-  bool no_tension = false;
-  double characteristic_velocity = 1.0;  // v_c [m/s]
-  double dt = 1e-5;                      // [s]
-  Vec3 gravity = Vec3::Zero();
-  double gravity_start = 0.0;            // [s]
-};
 
 // A contact point: body pair (i < j unless j is a plate, which is always j) and point index.
 struct ContactKey {
@@ -70,14 +44,6 @@ struct ContactRecord {
 struct BodyLoad {
   Vec3 force = Vec3::Zero();
   Vec3 torque = Vec3::Zero();
-};
-
-// The fixed data of one body pair: mixed coefficients and the built contact law.
-struct PairLaw {
-  bool can_touch = false;
-  PairCoefficients coefficients;
-  PairProperties properties;
-  ContactLaw law;
 };
 
 class System {

@@ -61,8 +61,8 @@ inline TangentialForce tangential_force(const TangentialParameters& p, const Con
                            ? project_onto_tangent_plane(stored_displacement, g.normal)
                            : Vec3::Zero();
   t.displacement = carried + g.tangential_velocity * dt;
-  const double spring = p.stiffness * std::pow(g.overlap, p.stiffness_exponent);
-  const double dashpot = p.damping * std::pow(g.overlap, p.damping_exponent);
+  const double spring = p.stiffness * power(g.overlap, p.stiffness_exponent);
+  const double dashpot = p.damping * power(g.overlap, p.damping_exponent);
   const Vec3 trial = -spring * t.displacement - dashpot * g.tangential_velocity;
   const double trial_magnitude = trial.norm();
   if (trial_magnitude > coulomb_limit) {

@@ -1,0 +1,60 @@
+// The fixed data of one body pair, built once from the two bodies: mixed coefficients, effective
+// values and the contact law. Both the two-body System and the many-body ParticleSystem build it
+// here, so a pair has the same law whichever path runs it.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+
+#include "demcheck/solver/geometry.h"
+#include "demcheck/solver/material.h"
+#include "demcheck/solver/models.h"
+
+namespace demcheck::solver {
+
+struct Body {
+  std::string name;
+  Shape shape = Shape::sphere;
+  Motion motion = Motion::free;
+  Material material;
+  double radius = 0.0;             // sphere [m]
+  double mass = 0.0;               // sphere, box [kg]
+  Vec3 half_extents = Vec3::Zero();  // box [m]
+  double corner_radius = 0.1;      // box: curvature radius of each corner contact [m]
+  Vec3 position = Vec3::Zero();    // centre; for a plate a point on it
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  Vec3 velocity = Vec3::Zero();
+  Vec3 angular_velocity = Vec3::Zero();
+  Vec3 plate_normal = Vec3::UnitZ();  // plate: unit outward normal
+};
+
+struct Settings {
+  NormalModel model = NormalModel::hooke;
+  TangentialMode tangential = TangentialMode::multistep;
+  CoulombReset coulomb_reset = CoulombReset::spring;
+  bool no_tension = false;
+  double characteristic_velocity = 1.0;  // v_c [m/s]
+  double dt = 1e-5;                      // [s]
+  Vec3 gravity = Vec3::Zero();
+  double gravity_start = 0.0;            // [s]
+};
+
+struct PairLaw {
+  bool can_touch = false;
+  PairCoefficients coefficients;
+  PairProperties properties;
+  ContactLaw law;
+};
+
+// A fixed, prescribed or plate body does not respond to forces.
+inline bool moves_freely(const Body& b) { return b.motion == Motion::free && b.shape != Shape::plate; }
+
+// A solid sphere's inertia is isotropic, I = 2/5 m r^2, so Euler's equations reduce to I dw/dt = T
+// (w x I w = 0): the angular velocity gains dt T / I in a semi-implicit Euler step.
+inline Vec3 sphere_spin_increment(const Vec3& torque, double inertia, double dt) { return dt * torque / inertia; }
+
+// The law of body i against body j (j a plate, or both spheres; a box only against a plate).
+// Throws std::invalid_argument for a box against a sphere or a box.
+PairLaw make_pair_law(const Body& i, const Body& j, const Settings& settings);
+
+}  // namespace demcheck::solver
