@@ -16,6 +16,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenMP REQUIRED)   # Debian's libgomp: the many-body force loop
 find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)   # btScalar = double
@@ -24,7 +25,7 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)   # btScalar =
 file(GLOB SOLVER_SOURCES CONFIGURE_DEPENDS solver/src/*.cpp)
 add_library(demcheck_solver STATIC ${SOLVER_SOURCES})
 target_include_directories(demcheck_solver PUBLIC solver/include)
-target_link_libraries(demcheck_solver PUBLIC Eigen3::Eigen)
+target_link_libraries(demcheck_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
 # Value types shared by the harness and the reference codes (scenario value, trajectory, rows), and
 # the plumbing every code uses: atomic file writes, subprocesses with a timeout.

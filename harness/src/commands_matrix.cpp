@@ -127,6 +127,7 @@ int run_matrix_command(const MatrixCommandOptions& options, const std::string& k
   matrix_options.work_dir = (std::filesystem::path(options.out_dir) / "work").string();
   matrix_options.timeout_seconds = options.timeout_seconds;
   matrix_options.solver_only = options.solver_only;
+  matrix_options.many_body_solver = options.many_body_solver;
   matrix_options.codes = options.codes;
   matrix_options.progress = &progress;
   out.matrix = run_matrix(out.scenarios, matrix_options);

@@ -111,7 +111,8 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
         const Case& c = scenarios[si].cases[k];
         CaseResult& r = matrix[si][0].results[k];
         const auto start = std::chrono::steady_clock::now();
-        r.run = run_solver(c);
+        r.run = options.many_body_solver && c.kind != TestKind::sliding ? run_solver(c, SolverPath::many_body)
+                                                                        : run_solver(c);
         r.run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         finish_case(r, c);
         if (options.progress) options.progress->done("solver", 1, cost);

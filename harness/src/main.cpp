@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
     command->add_flag("--require-all", o.require_all,
                       "fail if a reference code (lmp, yade) is not installed, instead of reporting it unavailable");
     command->add_flag("--solver-only", o.solver_only, "run the solver and the closed forms only");
+    command->add_flag("--many-body-solver", o.many_body_solver,
+                      "run the solver through its many-body path (neighbour list, parallel force loop); "
+                      "test 5's box stays on the two-body path");
     command->add_option("--codes", o.codes, "run only these reference codes (lammps, yade, bullet)")->delimiter(',');
     command->add_option("--timeout", o.timeout_seconds, "seconds per reference process (default 300)")
         ->check(CLI::PositiveNumber);

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "demcheck/harness/runner.h"
+#include "demcheck/solver/particles.h"
 #include "demcheck/solver/system.h"
 
 namespace demcheck {
@@ -41,6 +42,14 @@ solver::Settings to_solver_settings(const Case& c) {
   return s;
 }
 
+void add_contacts(Frame& f, const std::vector<solver::ContactRecord>& contacts) {
+  f.contacts.reserve(contacts.size());
+  for (const solver::ContactRecord& r : contacts) {
+    f.contacts.push_back({r.key.body_i, r.key.body_j, r.key.point, r.overlap, r.normal, r.normal_force,
+                          r.cohesion_force, r.tangential_force, r.rolling_torque, r.spinning_torque, r.sliding});
+  }
+}
+
 Frame record(const solver::System& system, double launch_time) {
   Frame f;
   f.time = system.time() - launch_time;
@@ -51,17 +60,49 @@ Frame record(const solver::System& system, double launch_time) {
     f.bodies[k] = {bodies[k].position, bodies[k].velocity, bodies[k].angular_velocity, loads[k].force,
                    loads[k].torque};
   }
-  f.contacts.reserve(system.contacts().size());
-  for (const solver::ContactRecord& r : system.contacts()) {
-    f.contacts.push_back({r.key.body_i, r.key.body_j, r.key.point, r.overlap, r.normal, r.normal_force,
-                          r.cohesion_force, r.tangential_force, r.rolling_torque, r.spinning_torque, r.sliding});
-  }
+  add_contacts(f, system.contacts());
   return f;
+}
+
+Frame record(const solver::ParticleSystem& system, double launch_time) {
+  Frame f;
+  f.time = system.time() - launch_time;
+  const auto& loads = system.loads();
+  f.bodies.resize(system.size());
+  for (std::size_t k = 0; k < system.size(); ++k) {
+    const int b = static_cast<int>(k);
+    f.bodies[k] = {system.position(b), system.velocity(b), system.angular_velocity(b), loads[k].force,
+                   loads[k].torque};
+  }
+  add_contacts(f, system.contacts());
+  return f;
+}
+
+// Settling, the launch, then the recorded run: the same loop for both paths.
+template <class Path>
+void run_steps(Path& system, const Case& c, RunOutput& out) {
+  const bool settle = c.settle_time > 0.0;
+  const long settle_steps = std::lround(c.settle_time / c.dt);
+  for (long n = 0; n < settle_steps; ++n) system.step();
+  const double launch_time = system.time();
+  for (std::size_t k = 0; k < c.bodies.size(); ++k)
+    if (settle && c.bodies[k].motion == Motion::free)
+      system.launch(static_cast<int>(k), c.bodies[k].velocity, c.bodies[k].angular_velocity);
+  // Steps are counted, not accumulated in time, so every code sees the same number of steps.
+  const long steps = std::lround(c.duration / c.dt);
+  out.trajectory.frames.reserve(static_cast<std::size_t>(steps / c.record_every + 2));
+  for (long n = 0; n <= steps; ++n) {
+    system.compute_forces();
+    if (n % c.record_every == 0 || n == steps) out.trajectory.frames.push_back(record(system, launch_time));
+    system.integrate();
+  }
 }
 
 }  // namespace
 
-RunOutput run_solver(const Case& c) {
+RunOutput run_solver(const Case& c) { return run_solver(c, SolverPath::two_body); }
+
+RunOutput run_solver(const Case& c, SolverPath path, int threads) {
   RunOutput out;
   std::vector<solver::Body> bodies;
   const bool settle = c.settle_time > 0.0;
@@ -75,26 +116,18 @@ RunOutput run_solver(const Case& c) {
     out.trajectory.body_names.push_back(spec.name);
   }
   try {
-    solver::System system(std::move(bodies), to_solver_settings(c));
+    solver::System system(bodies, to_solver_settings(c));
     const double contact_time = system.shortest_contact_time();
     if (c.dt > contact_time / kStepsPerContactTime) {
       out.warnings.push_back(fmt::format(
           "{}: run.dt = {:g} s is larger than t_c/15 = {:g} s of the stiffest contact (SPEC 6)",
           c.source_file, c.dt, contact_time / kStepsPerContactTime));
     }
-    const long settle_steps = std::lround(c.settle_time / c.dt);
-    for (long n = 0; n < settle_steps; ++n) system.step();
-    const double launch_time = system.time();
-    for (std::size_t k = 0; k < c.bodies.size(); ++k)
-      if (settle && c.bodies[k].motion == Motion::free)
-        system.launch(static_cast<int>(k), c.bodies[k].velocity, c.bodies[k].angular_velocity);
-    // Steps are counted, not accumulated in time, so every code sees the same number of steps.
-    const long steps = std::lround(c.duration / c.dt);
-    out.trajectory.frames.reserve(static_cast<std::size_t>(steps / c.record_every + 2));
-    for (long n = 0; n <= steps; ++n) {
-      system.compute_forces();
-      if (n % c.record_every == 0 || n == steps) out.trajectory.frames.push_back(record(system, launch_time));
-      system.integrate();
+    if (path == SolverPath::two_body) {
+      run_steps(system, c, out);
+    } else {
+      solver::ParticleSystem many(std::move(bodies), to_solver_settings(c), {threads, 0.0});
+      run_steps(many, c, out);
     }
   } catch (const std::exception& e) {
     out.status = "failed";

@@ -119,6 +119,7 @@ void parse_bench_log(const std::string& text, BenchRun& run) {
   std::istringstream in(text);
   ThermoColumns columns;
   bool in_thermo = false, header_seen = false, loop_seen = false;
+  run.cpu_use_percent = 0.0;
   run.thermo_steps.clear();
   run.kinetic_energy.clear();
   run.contacts_per_particle.clear();
@@ -131,6 +132,11 @@ void parse_bench_log(const std::string& text, BenchRun& run) {
       loop_time(tokens, line_number, run);
       in_thermo = false;
       loop_seen = true;
+      continue;
+    }
+    // "95.3% CPU use with 2 MPI tasks x 1 OpenMP threads", after the Loop time line.
+    if (loop_seen && tokens.size() > 3 && tokens[1] == "CPU" && tokens[2] == "use" && tokens[0].back() == '%') {
+      run.cpu_use_percent = to_double(tokens[0].substr(0, tokens[0].size() - 1), line_number);
       continue;
     }
     if (!in_thermo) {

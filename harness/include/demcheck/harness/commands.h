@@ -17,6 +17,7 @@ struct MatrixCommandOptions {
   int threads = 1;
   bool require_all = false;          // unavailable reference codes fail the run
   bool solver_only = false;
+  bool many_body_solver = false;  // the solver through its many-body path (ParticleSystem)
   std::vector<std::string> codes;    // only these reference codes; empty = all
   double timeout_seconds = 300.0;    // per reference process
 };

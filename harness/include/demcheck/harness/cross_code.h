@@ -38,6 +38,7 @@ struct MatrixOptions {
   std::string work_dir;              // reference codes' inputs and logs go below this
   double timeout_seconds = 300.0;
   bool solver_only = false;
+  bool many_body_solver = false;     // run the solver's cases through ParticleSystem (no box)
   std::vector<std::string> codes;    // run only these reference codes (by name); empty = all
   Progress* progress = nullptr;      // told of every job before the run and as each job finishes
 };

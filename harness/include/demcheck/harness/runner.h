@@ -21,6 +21,12 @@ struct RunOutput {
 // Runs the case through demcheck's own solver (solver/).
 RunOutput run_solver(const Case& c);
 
+// The solver's two paths: System (two to a few bodies, every pair tested every step) and
+// ParticleSystem (neighbour list, parallel force loop). A two-body case gives the same numbers
+// through both, bit for bit; the many-body path has no box.
+enum class SolverPath { two_body, many_body };
+RunOutput run_solver(const Case& c, SolverPath path, int threads = 1);
+
 // Time-step check of SPEC 6: dt must not exceed t_c/15 of the stiffest contact.
 constexpr double kStepsPerContactTime = 15.0;
 

@@ -51,6 +51,10 @@ struct BenchRun {
   long atoms = 0, steps = 0;
   double loop_seconds = 0.0;            // LAMMPS's own "Loop time of X on N procs for S steps with A atoms"
   double wall_seconds = 0.0;            // the whole process, start-up included
+  // LAMMPS's "X% CPU use with N MPI tasks": well below 100 the ranks shared their cores with other
+  // processes (OpenMPI busy-waits, so 2 ranks on a loaded 2-core machine ran 2.7x slower than 1),
+  // and loop_seconds is not a throughput of this code. 0 when the log has no such line.
+  double cpu_use_percent = 0.0;
   std::vector<long> thermo_steps;       // step of each thermo row (0, thermo_every, ..., steps)
   std::vector<double> kinetic_energy;   // translational + rotational [J] at each thermo row
   std::vector<double> contacts_per_particle;  // compute contact/atom averaged over atoms, each row

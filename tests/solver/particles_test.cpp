@@ -1,0 +1,217 @@
+// The many-body path (particles.h, neighbor.h): the neighbour list against brute force, history
+// across a rebuild, thread-count independence, and System's numbers on two-body cases.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <algorithm>
+#include <random>
+#include <utility>
+
+#include "demcheck/harness/runner.h"
+#include "demcheck/harness/scenario.h"
+#include "demcheck/solver/particles.h"
+
+namespace {
+
+using namespace demcheck;
+using namespace demcheck::solver;
+
+Material glass() {
+  Material m;
+  m.young = 70e6;
+  m.poisson = 0.24;
+  m.restitution = 0.97;
+  m.friction = 0.16;
+  m.rolling_friction = 0.09;
+  return m;
+}
+
+Body sphere(const Vec3& x, double r, const Material& m) {
+  Body b;
+  b.shape = Shape::sphere;
+  b.material = m;
+  b.radius = r;
+  b.mass = 2500.0 * 4.0 / 3.0 * M_PI * r * r * r;
+  b.position = x;
+  return b;
+}
+
+Body plate(const Vec3& p, const Vec3& n, const Material& m) {
+  Body b;
+  b.shape = Shape::plate;
+  b.material = m;
+  b.position = p;
+  b.plate_normal = n;
+  return b;
+}
+
+// A seeded random cloud of spheres (radii 0.4 to 0.6 mm) in a 1 cm box, overlapping freely.
+std::vector<Body> random_cloud(int count, unsigned seed, bool with_floor) {
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> coordinate(0.0, 0.01), radius(0.4e-3, 0.6e-3), speed(-0.05, 0.05);
+  std::vector<Body> bodies;
+  if (with_floor) bodies.push_back(plate(Vec3::Zero(), Vec3::UnitZ(), glass()));
+  for (int k = 0; k < count; ++k) {
+    Body b = sphere(Vec3(coordinate(random), coordinate(random), coordinate(random)), radius(random), glass());
+    b.velocity = Vec3(speed(random), speed(random), speed(random));
+    bodies.push_back(b);
+  }
+  return bodies;
+}
+
+Settings hertz_settings() {
+  Settings s;
+  s.model = NormalModel::hertz;
+  s.dt = 1e-6;
+  s.gravity = Vec3(0, 0, -9.81);
+  return s;
+}
+
+TEST(NeighbourList, SameCandidatesAsBruteForceOnRandomClouds) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const std::vector<Body> bodies = random_cloud(400, seed, false);
+    std::vector<int> spheres;
+    std::vector<Vec3> x;
+    std::vector<double> r;
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+      spheres.push_back(static_cast<int>(k));
+      x.push_back(bodies[k].position);
+      r.push_back(bodies[k].radius);
+    }
+    for (double skin : {0.0, 1e-4, 1e-3}) {
+      const auto brute = sphere_pairs_brute_force({&spheres, &x, &r}, skin);
+      EXPECT_EQ(sphere_pairs_within({&spheres, &x, &r}, skin, 1), brute) << "seed " << seed << " skin " << skin;
+      EXPECT_EQ(sphere_pairs_within({&spheres, &x, &r}, skin, 2), brute) << "seed " << seed << " skin " << skin;
+      EXPECT_GT(brute.size(), 100u);
+    }
+  }
+}
+
+// Every step of a short run: the touching pairs the list finds are exactly the overlapping pairs
+// among all N^2 and all sphere-plate pairs (a missed candidate would show as a missing contact).
+TEST(NeighbourList, ContactSetMatchesBruteForceAtEveryStep) {
+  std::vector<Body> bodies = random_cloud(300, 7, true);
+  for (Body& b : bodies) b.velocity *= 10.0;  // 0.5 m/s: several rebuilds in 400 steps
+  ParticleSystem system(bodies, hertz_settings(), {1, 2e-5});
+  for (int n = 0; n < 400; ++n) {
+    system.compute_forces();
+    std::vector<std::pair<int, int>> expected, found;
+    for (std::size_t a = 1; a < bodies.size(); ++a) {
+      const Vec3 xa = system.position(static_cast<int>(a));
+      if (bodies[a].radius - xa.z() > 0.0) expected.emplace_back(static_cast<int>(a), 0);
+      for (std::size_t b = a + 1; b < bodies.size(); ++b)
+        if (bodies[a].radius + bodies[b].radius - (system.position(static_cast<int>(b)) - xa).norm() > 0.0)
+          expected.emplace_back(static_cast<int>(a), static_cast<int>(b));
+    }
+    for (const ContactRecord& c : system.contacts()) found.emplace_back(c.key.body_i, c.key.body_j);
+    std::sort(expected.begin(), expected.end());
+    std::sort(found.begin(), found.end());
+    ASSERT_EQ(found, expected) << "step " << n;
+    system.integrate();
+  }
+  EXPECT_GT(system.rebuilds(), 3);
+}
+
+// A tiny skin rebuilds the list every few steps; the tangential springs must come through each
+// rebuild, so the run matches System (which keys history by body pair and tests every pair).
+// Rolling friction 0: with several resisting contacts per body the guards differ by design.
+TEST(ParticleSystem, HistorySurvivesRebuilds) {
+  Material m = glass();
+  m.rolling_friction = 0.0;
+  std::vector<Body> bodies{plate(Vec3::Zero(), Vec3::UnitZ(), m)};
+  // three spheres pressed into the floor and into each other, sliding across it at 5 cm/s
+  for (int k = 0; k < 3; ++k) {
+    Body b = sphere(Vec3(0.999e-3 * k, 0.0, 0.4995e-3), 0.5e-3, m);
+    b.velocity = Vec3(0.05, 0.01 * k, 0.0);
+    bodies.push_back(b);
+  }
+  System reference(bodies, hertz_settings());
+  ParticleSystem many(bodies, hertz_settings(), {1, 1e-7});
+  bool spring_seen = false;
+  for (int n = 0; n < 3000; ++n) {
+    reference.compute_forces();
+    many.compute_forces();
+    const auto expected = reference.contacts();
+    const auto found = many.contacts();
+    ASSERT_EQ(found.size(), expected.size()) << "step " << n;
+    for (std::size_t c = 0; c < found.size(); ++c) {
+      ASSERT_EQ(found[c].key, expected[c].key) << "step " << n;
+      ASSERT_EQ(found[c].tangential_force, expected[c].tangential_force) << "step " << n;
+      spring_seen = spring_seen || found[c].tangential_force.norm() > 0.0;
+    }
+    for (std::size_t k = 0; k < bodies.size(); ++k) ASSERT_EQ(many.loads()[k].force, reference.loads()[k].force);
+    reference.integrate();
+    many.integrate();
+  }
+  EXPECT_TRUE(spring_seen);
+  EXPECT_GT(many.rebuilds(), 100);
+}
+
+TEST(ParticleSystem, OneAndTwoThreadsGiveTheSameBits) {
+  const std::vector<Body> bodies = random_cloud(2000, 11, true);
+  ParticleSystem one(bodies, hertz_settings(), {1, 0.0});
+  ParticleSystem two(bodies, hertz_settings(), {2, 0.0});
+  std::size_t first_contacts = 0;
+  for (int n = 0; n < 300; ++n) {
+    one.step();
+    two.step();
+    if (n == 0) first_contacts = one.sphere_contacts();
+  }
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const int b = static_cast<int>(k);
+    ASSERT_EQ(one.position(b), two.position(b)) << k;
+    ASSERT_EQ(one.velocity(b), two.velocity(b)) << k;
+    ASSERT_EQ(one.angular_velocity(b), two.angular_velocity(b)) << k;
+  }
+  EXPECT_EQ(one.kinetic_energy(), two.kinetic_energy());
+  EXPECT_GT(first_contacts, 1000u);  // a crowded cloud: every pass has work for both threads
+}
+
+void expect_same(const Trajectory& a, const Trajectory& b, const std::string& label) {
+  ASSERT_EQ(a.frames.size(), b.frames.size()) << label;
+  for (std::size_t f = 0; f < a.frames.size(); ++f) {
+    const Frame& x = a.frames[f];
+    const Frame& y = b.frames[f];
+    ASSERT_EQ(x.time, y.time) << label;
+    for (std::size_t k = 0; k < x.bodies.size(); ++k) {
+      ASSERT_EQ(x.bodies[k].position, y.bodies[k].position) << label << " frame " << f;
+      ASSERT_EQ(x.bodies[k].velocity, y.bodies[k].velocity) << label << " frame " << f;
+      ASSERT_EQ(x.bodies[k].angular_velocity, y.bodies[k].angular_velocity) << label << " frame " << f;
+      ASSERT_EQ(x.bodies[k].force, y.bodies[k].force) << label << " frame " << f;
+      ASSERT_EQ(x.bodies[k].torque, y.bodies[k].torque) << label << " frame " << f;
+    }
+    ASSERT_EQ(x.contacts.size(), y.contacts.size()) << label << " frame " << f;
+    for (std::size_t c = 0; c < x.contacts.size(); ++c) {
+      ASSERT_EQ(x.contacts[c].normal_force, y.contacts[c].normal_force) << label << " frame " << f;
+      ASSERT_EQ(x.contacts[c].tangential_force, y.contacts[c].tangential_force) << label << " frame " << f;
+      ASSERT_EQ(x.contacts[c].rolling_torque, y.contacts[c].rolling_torque) << label << " frame " << f;
+      ASSERT_EQ(x.contacts[c].spinning_torque, y.contacts[c].spinning_torque) << label << " frame " << f;
+      ASSERT_EQ(x.contacts[c].sliding, y.contacts[c].sliding) << label << " frame " << f;
+    }
+  }
+}
+
+// Every bundled two-body case but the box (test 5), shortened to 4000 steps after 2000 of settling:
+// the many-body path gives System's trajectory bit for bit. (`demcheck verify --solver-only
+// --many-body-solver` compares the full runs: the same results.json.)
+TEST(ParticleSystem, TwoBodyCasesGiveTheTwoBodyPathsNumbers) {
+  int compared = 0;
+  for (const char* file : {"1_stack.toml", "2_cohesion.toml", "3_normal_impact.toml", "4_oblique_impact.toml",
+                           "6_rolling.toml", "7_spinning.toml"}) {
+    const Scenario s = load_scenario(std::string(DEMCHECK_SCENARIO_DIR) + "/" + file);
+    for (std::size_t k = 0; k < s.cases.size(); k += 7) {  // every 7th case of a sweep
+      Case c = s.cases[k];
+      c.duration = std::min(c.duration, 4000 * c.dt);
+      c.settle_time = std::min(c.settle_time, 2000 * c.dt);
+      const RunOutput two = run_solver(c, SolverPath::two_body);
+      const RunOutput many = run_solver(c, SolverPath::many_body);
+      ASSERT_EQ(two.status, "ok");
+      ASSERT_EQ(many.status, "ok") << many.log;
+      expect_same(two.trajectory, many.trajectory, std::string(file) + " " + c.label + " " + to_string(c.model));
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 20);
+}
+
+}  // namespace
