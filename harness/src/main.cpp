@@ -5,6 +5,7 @@
 //   demcheck history --db PATH              the stored runs
 //   demcheck diff A B --db PATH [--html F]  what changed between two stored runs
 //   demcheck report --run ID --db PATH      re-render a stored run
+//   demcheck bench [--scaling] [--json F]   many-body throughput against LAMMPS on one deck
 // Exit codes: 0 all rows pass (or are reported), 1 a row failed or a regression, 2 bad input.
 // The commands themselves are in harness/src/commands_*.cpp.
 #include <CLI/CLI.hpp>
@@ -84,6 +85,21 @@ int main(int argc, char** argv) {
   report->add_option("--test", report_options.test, "only this test (e.g. rolling)");
   report->add_option("--code", report_options.code, "only this code (e.g. lammps, or \"lammps (naive)\")");
 
+  BenchOptions bench_options;
+  CLI::App* bench = app.add_subcommand("bench", "throughput of the solver's many-body path against LAMMPS on one deck "
+                                                "(10,000 glass beads): particle-steps per second, contacts per "
+                                                "particle, kinetic energy of both, ratios and speed-ups");
+  bench->add_option("--particles", bench_options.particles, "spheres (default 10000)")->check(CLI::PositiveNumber);
+  bench->add_option("--steps", bench_options.steps, "time steps (default 2000)")->check(CLI::PositiveNumber);
+  bench->add_option("--thermo", bench_options.thermo_every, "kinetic energy every this many steps (default 200)")
+      ->check(CLI::PositiveNumber);
+  bench->add_option("--threads", bench_options.threads, "solver threads and LAMMPS ranks to run (default 1,2)")
+      ->delimiter(',');
+  bench->add_flag("!--no-lammps", bench_options.lammps, "the solver only");
+  bench->add_flag("--scaling", bench_options.scaling, "also 1k, 10k and 100k spheres: cost per particle-step");
+  bench->add_option("--json", bench_options.json_path, "write the figures as JSON");
+  bench->add_option("--work", bench_options.work_dir, "folder for the LAMMPS decks and logs (default reports/bench)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -98,6 +114,7 @@ int main(int argc, char** argv) {
     if (*history) return history_command(db_path);
     if (*diff) return diff_command(db_path, run_a, run_b, html_path);
     if (*report) return report_command(report_options);
+    if (*bench) return bench_command(bench_options);
     verify_options.threads = threads;
     return verify_command(verify_options);
   } catch (const std::exception& e) {

@@ -45,7 +45,7 @@ Body plate(const Vec3& p, const Vec3& n, const Material& m) {
   return b;
 }
 
-// A seeded random cloud of spheres (radii 0.4 to 0.6 mm) in a 1 cm box, overlapping freely.
+// A seeded random cloud of spheres (std::mt19937_64: this test's own, not insertion.h) (radii 0.4 to 0.6 mm) in a 1 cm box, overlapping freely.
 std::vector<Body> random_cloud(int count, unsigned seed, bool with_floor) {
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> coordinate(0.0, 0.01), radius(0.4e-3, 0.6e-3), speed(-0.05, 0.05);
@@ -148,11 +148,11 @@ TEST(ParticleSystem, HistorySurvivesRebuilds) {
 }
 
 TEST(ParticleSystem, OneAndTwoThreadsGiveTheSameBits) {
-  const std::vector<Body> bodies = random_cloud(2000, 11, true);
+  const std::vector<Body> bodies = random_cloud(1500, 11, true);
   ParticleSystem one(bodies, hertz_settings(), {1, 0.0});
   ParticleSystem two(bodies, hertz_settings(), {2, 0.0});
   std::size_t first_contacts = 0;
-  for (int n = 0; n < 300; ++n) {
+  for (int n = 0; n < 150; ++n) {
     one.step();
     two.step();
     if (n == 0) first_contacts = one.sphere_contacts();

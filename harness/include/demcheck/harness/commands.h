@@ -53,4 +53,19 @@ struct ReportCommandOptions {
 // running anything.
 int report_command(const ReportCommandOptions& options);
 
+struct BenchOptions {
+  long particles = 10000;
+  long steps = 2000;
+  int thermo_every = 200;
+  std::vector<int> threads{1, 2};    // solver threads and LAMMPS MPI ranks
+  bool lammps = true;                // also run the deck through `lmp` (and `mpirun -np N lmp`)
+  bool scaling = false;              // also 1k, 10k and 100k spheres
+  std::string json_path;             // write the figures as JSON
+  std::string work_dir = "reports/bench";  // LAMMPS decks and logs
+};
+
+// `demcheck bench`: the throughput benchmark (commands_bench.cpp); exit 1 if a code failed, the
+// solver's threads disagree in a bit, or the two codes do not simulate the same physics.
+int bench_command(const BenchOptions& options);
+
 }  // namespace demcheck

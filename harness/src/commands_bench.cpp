@@ -1,0 +1,235 @@
+// `demcheck bench`: one deck (bench_deck.h) through the solver's many-body path and through LAMMPS
+// in the same run: particle-steps per second, contacts per particle, the kinetic energy history of
+// both (the same physics, or the speed does not count), the ratios, the 1 -> 2 core speed-ups, and
+// optionally the cost per particle-step at 1k, 10k and 100k spheres.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "bench_deck.h"
+#include "demcheck/harness/commands.h"
+#include "demcheck/harness/file_io.h"
+
+namespace demcheck {
+
+namespace {
+
+// Same physics (stated, not tuned): contacts per particle within 2% of LAMMPS's at every thermo row,
+// and the kinetic energy within 5% of the larger of the two at every row from the first tenth of the
+// run on (both integrators are first order in dt; LAMMPS's rolling is a spring-dashpot, ours a
+// constant torque, which matter at the start of the motion from rest).
+constexpr double kContactTolerance = 0.02;
+constexpr double kEnergyTolerance = 0.05;
+
+struct Measured {
+  std::string code;
+  int threads = 1;
+  long particles = 0, steps = 0;
+  double contacts_per_particle = 0.0;  // at the end
+  double particle_steps_per_s = 0.0;
+  double seconds = 0.0;
+  double memory_bytes_per_particle = 0.0;
+  std::vector<long> thermo_steps;
+  std::vector<double> kinetic_energy, contacts;
+  std::string status = "ok", log;
+};
+
+// Peak resident memory of this process [bytes] (VmHWM).
+double peak_resident_bytes() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmHWM:", 0) == 0) return 1024.0 * std::stod(line.substr(6));
+  return 0.0;
+}
+
+Measured run_solver_bench(const lammps::ManySpheres& deck, int threads) {
+  Measured m;
+  m.code = "solver";
+  m.threads = threads;
+  m.particles = static_cast<long>(deck.positions.size());
+  m.steps = deck.steps;
+  const double memory_before = peak_resident_bytes();
+  solver::ParticleSystem system(bench::solver_bodies(deck), bench::solver_settings(deck), {threads, 0.0});
+  auto sample = [&](long step) {
+    m.thermo_steps.push_back(step);
+    m.kinetic_energy.push_back(system.kinetic_energy());
+    m.contacts.push_back(2.0 * static_cast<double>(system.sphere_contacts()) / static_cast<double>(m.particles));
+  };
+  system.compute_forces();
+  sample(0);
+  double seconds = 0.0;
+  for (long n = 1; n <= deck.steps; ++n) {
+    const auto start = std::chrono::steady_clock::now();
+    system.integrate();
+    system.compute_forces();
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (n % deck.thermo_every == 0 || n == deck.steps) sample(n);
+  }
+  m.seconds = seconds;
+  m.particle_steps_per_s = static_cast<double>(m.particles) * static_cast<double>(m.steps) / seconds;
+  m.contacts_per_particle = m.contacts.back();
+  m.memory_bytes_per_particle = (peak_resident_bytes() - memory_before) / static_cast<double>(m.particles);
+  return m;
+}
+
+Measured run_lammps_bench(const lammps::ManySpheres& deck, int ranks, const std::string& work_dir) {
+  Measured m;
+  m.code = "lammps";
+  m.threads = ranks;
+  m.particles = static_cast<long>(deck.positions.size());
+  m.steps = deck.steps;
+  const lammps::BenchRun r = lammps::run_many_spheres(deck, ranks, work_dir, 3600.0);
+  m.status = r.status;
+  m.log = r.log;
+  if (r.status != "ok") return m;
+  m.seconds = r.loop_seconds;
+  m.particle_steps_per_s = static_cast<double>(r.atoms) * static_cast<double>(r.steps) / r.loop_seconds;
+  m.thermo_steps = r.thermo_steps;
+  m.kinetic_energy = r.kinetic_energy;
+  m.contacts = r.contacts_per_particle;
+  m.contacts_per_particle = r.contacts_per_particle.empty() ? 0.0 : r.contacts_per_particle.back();
+  if (r.cpu_use_percent > 0.0 && r.cpu_use_percent < 90.0)
+    m.log = fmt::format("LAMMPS reports {:.1f}% CPU use: its ranks shared cores with other work", r.cpu_use_percent);
+  return m;
+}
+
+std::string rate(double per_s) { return fmt::format("{:.3e}", per_s); }
+
+void print_row(const Measured& m) {
+  if (m.status != "ok") {
+    std::cout << fmt::format("{:<8} {:>7}  {}: {}\n", m.code, m.threads, m.status, m.log);
+    return;
+  }
+  std::cout << fmt::format("{:<8} {:>7} {:>10} {:>7} {:>18.3f} {:>18} {:>10.1f}{}\n", m.code, m.threads, m.particles,
+                           m.steps, m.contacts_per_particle, rate(m.particle_steps_per_s),
+                           1e9 / m.particle_steps_per_s, m.log.empty() ? "" : "  (" + m.log + ")");
+}
+
+// The same physics: contact counts and kinetic energy row by row (printed, and judged).
+bool same_physics(const Measured& solver, const Measured& lammps) {
+  std::cout << "\nsame physics? (contacts within " << kContactTolerance * 100 << "%, kinetic energy within "
+            << kEnergyTolerance * 100 << "% from a tenth of the run on)\n";
+  std::cout << fmt::format("{:>8} {:>14} {:>14} {:>12} {:>14} {:>14} {:>10}\n", "step", "contacts solver",
+                           "contacts lmp", "rel diff", "KE solver [J]", "KE lmp [J]", "rel diff");
+  bool same = solver.thermo_steps == lammps.thermo_steps;
+  if (!same) std::cout << "  the thermo rows differ in step\n";
+  const std::size_t rows = std::min(solver.thermo_steps.size(), lammps.thermo_steps.size());
+  for (std::size_t k = 0; k < rows; ++k) {
+    const double dc = std::abs(solver.contacts[k] - lammps.contacts[k]) / std::max(lammps.contacts[k], 1e-300);
+    const double scale = std::max(std::abs(solver.kinetic_energy[k]), std::abs(lammps.kinetic_energy[k]));
+    const double de = scale > 0.0 ? std::abs(solver.kinetic_energy[k] - lammps.kinetic_energy[k]) / scale : 0.0;
+    const bool judged = 10 * solver.thermo_steps[k] >= solver.steps;
+    const bool ok = dc <= kContactTolerance && (!judged || de <= kEnergyTolerance);
+    same = same && ok;
+    std::cout << fmt::format("{:>8} {:>14.4f} {:>14.4f} {:>12.2e} {:>14.6e} {:>14.6e} {:>10.2e}{}\n",
+                             solver.thermo_steps[k], solver.contacts[k], lammps.contacts[k], dc,
+                             solver.kinetic_energy[k], lammps.kinetic_energy[k], de, ok ? "" : "  <- differs");
+  }
+  std::cout << (same ? "  yes\n" : "  NO: the speed comparison does not count\n");
+  return same;
+}
+
+nlohmann::json to_json(const Measured& m) {
+  return {{"code", m.code},
+          {"threads", m.threads},
+          {"particles", m.particles},
+          {"steps", m.steps},
+          {"contacts_per_particle", m.contacts_per_particle},
+          {"particle_steps_per_s", m.particle_steps_per_s},
+          {"seconds", m.seconds},
+          {"status", m.status},
+          {"log", m.log},
+          {"thermo_steps", m.thermo_steps},
+          {"kinetic_energy", m.kinetic_energy},
+          {"contacts", m.contacts}};
+}
+
+}  // namespace
+
+int bench_command(const BenchOptions& options) {
+  namespace fs = std::filesystem;
+  const lammps::ManySpheres deck = bench::glass_bead_lattice(options.particles, options.steps, options.thermo_every);
+  std::cout << fmt::format(
+      "deck: {} glass beads (d = 1 mm, rho = 2500, E = 70 MPa, nu = 0.24, e = 0.97, mu = 0.16, mu_r = 0.09), "
+      "Hertz with Mindlin history and rolling friction, dt = 1 us, gravity; a simple cubic lattice at 0.999 d "
+      "in a box of six walls; {} steps\n\n",
+      deck.positions.size(), deck.steps);
+  std::cout << fmt::format("{:<8} {:>7} {:>10} {:>7} {:>18} {:>18} {:>10}\n", "code", "threads", "particles", "steps",
+                           "contacts/particle", "particle-steps/s", "ns/p-step");
+  std::vector<Measured> all;
+  for (int t : options.threads) {
+    all.push_back(run_solver_bench(deck, t));
+    print_row(all.back());
+  }
+  if (options.lammps)
+    for (int t : options.threads) {
+      all.push_back(run_lammps_bench(deck, t, (fs::path(options.work_dir) / fmt::format("lammps-np{}", t)).string()));
+      print_row(all.back());
+    }
+  auto find = [&](const std::string& code, int threads) -> const Measured* {
+    for (const Measured& m : all)
+      if (m.code == code && m.threads == threads && m.status == "ok") return &m;
+    return nullptr;
+  };
+  bool ok = true;
+  std::cout << "\n";
+  for (int t : options.threads) {
+    const Measured* s = find("solver", t);
+    const Measured* l = find("lammps", t);
+    if (s && l)
+      std::cout << fmt::format("solver / LAMMPS on {} core(s): {:.2f}x\n", t, s->particle_steps_per_s / l->particle_steps_per_s);
+  }
+  for (const char* code : {"solver", "lammps"}) {
+    const Measured* one = find(code, 1);
+    for (int t : options.threads)
+      if (const Measured* m = find(code, t); one && m && t > 1)
+        std::cout << fmt::format("{} speed-up 1 -> {} cores: {:.2f}x\n", code, t, m->particle_steps_per_s / one->particle_steps_per_s);
+  }
+  if (const Measured* one = find("solver", 1))
+    for (int t : options.threads)
+      if (const Measured* m = find("solver", t); m && t > 1) {
+        const bool identical = m->kinetic_energy == one->kinetic_energy && m->contacts == one->contacts;
+        std::cout << fmt::format("solver with {} threads: kinetic energy and contacts {} those of 1 thread\n", t,
+                                 identical ? "bit-identical to" : "DIFFER from");
+        ok = ok && identical;
+      }
+  if (const Measured* s = find("solver", 1); s && find("lammps", 1)) ok = same_physics(*s, *find("lammps", 1)) && ok;
+  for (const Measured& m : all) ok = ok && (m.status == "ok" || m.status == "unavailable");
+
+  if (options.scaling) {
+    std::cout << "\nscaling (solver, 1 thread" << (options.lammps ? "; LAMMPS, 1 rank" : "") << "): cost per particle-step\n";
+    std::cout << fmt::format("{:<8} {:>10} {:>7} {:>12} {:>22}\n", "code", "particles", "steps", "ns/p-step",
+                             "peak memory/particle");
+    for (long n : {1000L, 10000L, 100000L}) {
+      const long steps = std::clamp(20000000L / n, 200L, 20000L);
+      const lammps::ManySpheres d = bench::glass_bead_lattice(n, steps, static_cast<int>(steps));
+      Measured s = run_solver_bench(d, 1);
+      all.push_back(s);
+      std::cout << fmt::format("{:<8} {:>10} {:>7} {:>12.1f} {:>20.0f} B\n", "solver", n, steps,
+                               1e9 / s.particle_steps_per_s, s.memory_bytes_per_particle);
+      if (options.lammps) {
+        Measured l = run_lammps_bench(d, 1, (fs::path(options.work_dir) / fmt::format("lammps-scaling-{}", n)).string());
+        all.push_back(l);
+        if (l.status == "ok")
+          std::cout << fmt::format("{:<8} {:>10} {:>7} {:>12.1f}\n", "lammps", n, steps, 1e9 / l.particle_steps_per_s);
+        else
+          std::cout << fmt::format("{:<8} {:>10} {:>7}  {}: {}\n", "lammps", n, steps, l.status, l.log);
+      }
+    }
+  }
+  if (!options.json_path.empty()) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const Measured& m : all) rows.push_back(to_json(m));
+    write_file_atomically(options.json_path, rows.dump(1) + "\n");
+  }
+  return ok ? 0 : kExitFail;
+}
+
+}  // namespace demcheck
