@@ -26,6 +26,9 @@ file(GLOB SOLVER_SOURCES CONFIGURE_DEPENDS solver/src/*.cpp)
 add_library(demcheck_solver STATIC ${SOLVER_SOURCES})
 target_include_directories(demcheck_solver PUBLIC solver/include)
 target_link_libraries(demcheck_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+# sqrt without the errno branch, so that a repeated sqrt of one overlap is computed once: the
+# values are the same IEEE results (errno is never read).
+target_compile_options(demcheck_solver PUBLIC -fno-math-errno)
 
 # Value types shared by the harness and the reference codes (scenario value, trajectory, rows), and
 # the plumbing every code uses: atomic file writes, subprocesses with a timeout.

@@ -159,18 +159,35 @@ int bench_command(const BenchOptions& options) {
   std::cout << fmt::format(
       "deck: {} glass beads (d = 1 mm, rho = 2500, E = 70 MPa, nu = 0.24, e = 0.97, mu = 0.16, mu_r = 0.09), "
       "Hertz with Mindlin history and rolling friction, dt = 1 us, gravity; a simple cubic lattice at 0.999 d "
-      "in a box of six walls; {} steps\n\n",
-      deck.positions.size(), deck.steps);
+      "in a box of six walls; {} steps; each figure the fastest of {} runs\n\n",
+      deck.positions.size(), deck.steps, options.repeat);
   std::cout << fmt::format("{:<8} {:>7} {:>10} {:>7} {:>18} {:>18} {:>10}\n", "code", "threads", "particles", "steps",
                            "contacts/particle", "particle-steps/s", "ns/p-step");
+  // Each figure is the fastest of `repeat` runs: on a shared machine the slowest runs measure the
+  // neighbours. Every repeat must give the same physics (the solver: the same bits).
+  auto fastest = [&](auto&& run_once) {
+    Measured best = run_once();
+    for (int k = 1; k < options.repeat && best.status == "ok"; ++k) {
+      Measured again = run_once();
+      if (again.status != "ok") return again;
+      if (again.code == "solver" && again.kinetic_energy != best.kinetic_energy) {
+        again.status = "failed";
+        again.log = "a repeat of the same deck gave other bits";
+        return again;
+      }
+      if (again.seconds < best.seconds) best = again;
+    }
+    return best;
+  };
   std::vector<Measured> all;
   for (int t : options.threads) {
-    all.push_back(run_solver_bench(deck, t));
+    all.push_back(fastest([&] { return run_solver_bench(deck, t); }));
     print_row(all.back());
   }
   if (options.lammps)
     for (int t : options.threads) {
-      all.push_back(run_lammps_bench(deck, t, (fs::path(options.work_dir) / fmt::format("lammps-np{}", t)).string()));
+      const std::string dir = (fs::path(options.work_dir) / fmt::format("lammps-np{}", t)).string();
+      all.push_back(fastest([&] { return run_lammps_bench(deck, t, dir); }));
       print_row(all.back());
     }
   auto find = [&](const std::string& code, int threads) -> const Measured* {
@@ -210,12 +227,13 @@ int bench_command(const BenchOptions& options) {
     for (long n : {1000L, 10000L, 100000L}) {
       const long steps = std::clamp(20000000L / n, 200L, 20000L);
       const lammps::ManySpheres d = bench::glass_bead_lattice(n, steps, static_cast<int>(steps));
-      Measured s = run_solver_bench(d, 1);
+      Measured s = fastest([&] { return run_solver_bench(d, 1); });
       all.push_back(s);
       std::cout << fmt::format("{:<8} {:>10} {:>7} {:>12.1f} {:>20.0f} B\n", "solver", n, steps,
                                1e9 / s.particle_steps_per_s, s.memory_bytes_per_particle);
       if (options.lammps) {
-        Measured l = run_lammps_bench(d, 1, (fs::path(options.work_dir) / fmt::format("lammps-scaling-{}", n)).string());
+        const std::string dir = (fs::path(options.work_dir) / fmt::format("lammps-scaling-{}", n)).string();
+        Measured l = fastest([&] { return run_lammps_bench(d, 1, dir); });
         all.push_back(l);
         if (l.status == "ok")
           std::cout << fmt::format("{:<8} {:>10} {:>7} {:>12.1f}\n", "lammps", n, steps, 1e9 / l.particle_steps_per_s);

@@ -116,6 +116,8 @@ void ParticleSystem::rebuild() {
     s.law = found->second;
   }
   slots_ = std::move(next);
+  slot_loads_.assign(slots_.size(), SlotLoad{});
+  for (std::size_t k = 0; k < slots_.size(); ++k) slot_loads_[k].touching = false;  // set by the next pass
 
   // Each body's slots, in key order: the order System adds them to the body's load.
   const std::size_t n = specs_.size();
@@ -127,9 +129,10 @@ void ParticleSystem::rebuild() {
   for (std::size_t k = 0; k < n; ++k) body_start_[k + 1] += body_start_[k];
   body_slots_.resize(body_start_[n]);
   std::vector<int> fill(body_start_.begin(), body_start_.end() - 1);
+  // entries are slot * 2 + side (0: the body is the slot's i, 1: its j)
   for (std::size_t k = 0; k < slots_.size(); ++k) {
-    body_slots_[fill[slots_[k].key.i]++] = static_cast<int>(k);
-    body_slots_[fill[slots_[k].key.j]++] = static_cast<int>(k);
+    body_slots_[fill[slots_[k].key.i]++] = static_cast<int>(2 * k);
+    body_slots_[fill[slots_[k].key.j]++] = static_cast<int>(2 * k + 1);
   }
   built_at_ = position_;
   ++rebuilds_;
@@ -147,6 +150,7 @@ void ParticleSystem::contact_pass() {
                                         : sphere_sphere(ki, radius_[i], kj, radius_[j]);
     if (!(g.overlap > 0.0)) {  // contacts that do not appear this step lose their history (SPEC 3)
       s.touching = false;
+      slot_loads_[k].touching = false;
       s.state = ContactState{};
       return;
     }
@@ -172,9 +176,12 @@ void ParticleSystem::contact_pass() {
     s.cohesion = cohesion;
     s.tangential_force = tangential.force;
     s.sliding = tangential.sliding;
-    const Vec3 force = force_on_j(s);
-    s.torque_i = g.arm_i.cross(-force);
-    s.torque_j = g.arm_j.cross(force);
+    // as System::add_contact: F_on_j = (F_n - F_c) n + F_t
+    SlotLoad& load = slot_loads_[k];
+    load.touching = true;
+    load.force_on_j = (normal.total() - cohesion) * g.normal + tangential.force;
+    load.torque_i = g.arm_i.cross(-load.force_on_j);
+    load.torque_j = g.arm_j.cross(load.force_on_j);
   });
 }
 
@@ -199,12 +206,19 @@ void ParticleSystem::resistance_pass() {
     g.radius_j = plate_[j] ? kInfinity : radius_[j];
     g.j_is_plate = plate_[j];
     const InverseInertia inverse{inverse_inertia_[i], inverse_inertia_[j]};
-    s.rolling = rolling_torque(g, predicted(i, loads_[i].torque), predicted(j, loads_[j].torque),
-                               pair.coefficients.rolling_friction, s.normal_force, inverse, dt);
-    const Vec3 torque_i = loads_[i].torque + s.rolling.on_i;
-    const Vec3 torque_j = loads_[j].torque + s.rolling.on_j;
-    s.spinning = spinning_torque(g, predicted(i, torque_i), predicted(j, torque_j),
-                                 pair.coefficients.spinning_friction, s.normal_force, inverse, dt);
+    // Without a coefficient the torques are zero (as rolling.h and spinning.h return): skip the
+    // predicted angular velocities they would not read.
+    s.rolling = TorquePair{};
+    if (pair.coefficients.rolling_friction > 0.0 && s.normal_force != 0.0)
+      s.rolling = rolling_torque(g, predicted(i, loads_[i].torque), predicted(j, loads_[j].torque),
+                                 pair.coefficients.rolling_friction, s.normal_force, inverse, dt);
+    s.spinning = TorquePair{};
+    if (pair.coefficients.spinning_friction > 0.0 && s.normal_force != 0.0) {
+      const Vec3 torque_i = loads_[i].torque + s.rolling.on_i;
+      const Vec3 torque_j = loads_[j].torque + s.rolling.on_j;
+      s.spinning = spinning_torque(g, predicted(i, torque_i), predicted(j, torque_j),
+                                   pair.coefficients.spinning_friction, s.normal_force, inverse, dt);
+    }
   });
 }
 
@@ -218,14 +232,14 @@ void ParticleSystem::compute_forces() {
     BodyLoad load;
     if (gravity_on && free_[k]) load.force += mass_[k] * settings_.gravity;
     for (int at = body_start_[k]; at < body_start_[k + 1]; ++at) {
-      const Slot& s = slots_[body_slots_[at]];
+      const int entry = body_slots_[at];
+      const SlotLoad& s = slot_loads_[entry >> 1];
       if (!s.touching) continue;
-      const Vec3 force = force_on_j(s);
-      if (s.key.i == k) {
-        load.force -= force;
+      if ((entry & 1) == 0) {
+        load.force -= s.force_on_j;
         load.torque += s.torque_i;
       } else {
-        load.force += force;
+        load.force += s.force_on_j;
         load.torque += s.torque_j;
       }
     }
@@ -234,9 +248,10 @@ void ParticleSystem::compute_forces() {
   resistance_pass();
   detail::parallel_for(n, threads_, [&](long k) {
     for (int at = body_start_[k]; at < body_start_[k + 1]; ++at) {
-      const Slot& s = slots_[body_slots_[at]];
+      const int entry = body_slots_[at];
+      const Slot& s = slots_[entry >> 1];
       if (!s.touching) continue;
-      const bool is_i = s.key.i == k;
+      const bool is_i = (entry & 1) == 0;
       loads_[k].torque += is_i ? s.rolling.on_i : s.rolling.on_j;
       loads_[k].torque += is_i ? s.spinning.on_i : s.spinning.on_j;
     }

@@ -60,6 +60,7 @@ struct BenchOptions {
   std::vector<int> threads{1, 2};    // solver threads and LAMMPS MPI ranks
   bool lammps = true;                // also run the deck through `lmp` (and `mpirun -np N lmp`)
   bool scaling = false;              // also 1k, 10k and 100k spheres
+  int repeat = 3;                    // each figure is the fastest of this many runs
   std::string json_path;             // write the figures as JSON
   std::string work_dir = "reports/bench";  // LAMMPS decks and logs
 };

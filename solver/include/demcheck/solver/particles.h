@@ -59,6 +59,8 @@ class ParticleSystem {
   double skin() const { return skin_; }
 
  private:
+  // One candidate contact. What the per-body sums read (force and torques) is kept apart in
+  // SlotLoad, so that the gathers touch 80 bytes a contact instead of the whole slot.
   struct Slot {
     PairKey key;
     int law = 0;
@@ -70,15 +72,18 @@ class ParticleSystem {
     double normal_force = 0.0;  // F_n without cohesion
     double cohesion = 0.0;      // F_c, acting along -n on j
     Vec3 tangential_force = Vec3::Zero();
-    Vec3 torque_i = Vec3::Zero(), torque_j = Vec3::Zero();
     TorquePair rolling, spinning;
+  };
+  struct SlotLoad {
+    Vec3 force_on_j = Vec3::Zero();
+    Vec3 torque_i = Vec3::Zero(), torque_j = Vec3::Zero();
+    bool touching = false;
   };
 
   void rebuild();
   bool needs_rebuild() const;
   void contact_pass();
   void resistance_pass();
-  Vec3 force_on_j(const Slot& s) const { return (s.normal_force - s.cohesion) * s.normal + s.tangential_force; }
 
   std::vector<Body> specs_;  // as given: shape, motion, material, size; the state is in the arrays
   Settings settings_;
@@ -91,7 +96,8 @@ class ParticleSystem {
   std::vector<Vec3> built_at_;  // positions at the last rebuild
   std::vector<PairLaw> laws_;
   std::vector<Slot> slots_;               // sorted by key
-  std::vector<int> body_start_, body_slots_;  // per body, its slots in key order
+  std::vector<SlotLoad> slot_loads_;      // slots_[k]'s loads
+  std::vector<int> body_start_, body_slots_;  // per body, its slots in key order (slot * 2 + side)
   std::vector<BodyLoad> loads_;
   long steps_ = 0, rebuilds_ = 0;
   double time_ = 0.0;
