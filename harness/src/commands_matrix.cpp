@@ -218,7 +218,9 @@ std::vector<StoredFile> report_files(const std::string& dir) {
 
 }  // namespace
 
-int run_command(const std::string& file, const std::string& out_dir, int threads) {
+int run_command(const RunCommandOptions& options) {
+  const std::string& file = options.file;
+  const std::string& out_dir = options.out_dir;
   Scenario scenario;
   try {
     scenario = load_scenario(file);
@@ -226,13 +228,36 @@ int run_command(const std::string& file, const std::string& out_dir, int threads
     std::cerr << e.what() << "\n";
     return kExitBadInput;
   }
+  const ReferenceCode* reference = nullptr;
+  const std::vector<ReferenceCode> codes = reference_codes();
+  if (options.code != "solver") {
+    for (const ReferenceCode& c : codes)
+      if (c.name == options.code && c.variant.empty()) reference = &c;
+    if (reference == nullptr) {
+      std::cerr << "demcheck run: --code " << options.code << ": expected solver, lammps, yade or bullet\n";
+      return kExitBadInput;
+    }
+  }
+  if (options.mpi_ranks > 1 && options.code != "lammps") {
+    std::cerr << "demcheck run: --mpi " << options.mpi_ranks << " needs --code lammps (the only code run under MPI)\n";
+    return kExitBadInput;
+  }
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<CaseResult> results = run_cases(scenario.cases, threads, true);
-  const double seconds = seconds_since(start);
-  for (const CaseResult& r : results) write_case_outputs(r, out_dir);
   CodeResults solver;
-  solver.code = "solver";
-  solver.results = results;
+  if (reference == nullptr) {
+    solver.code = "solver";
+    solver.results = run_cases(scenario.cases, options.threads, true);
+  } else {
+    ReferenceContext context;
+    context.work_dir = (std::filesystem::path(out_dir) / "work").string();
+    context.timeout_seconds = options.timeout_seconds;
+    context.mpi_ranks = options.mpi_ranks;
+    solver = run_reference(scenario, *reference, context);
+  }
+  const std::vector<CaseResult>& results = solver.results;
+  const double seconds = seconds_since(start);
+  for (const CaseResult& r : results)
+    if (r.run.status == "ok") write_case_outputs(r, out_dir);
   const std::vector<Row> rows = compare_with_analytic(scenario, solver);
   const std::vector<std::string> warnings = warnings_of(results);
   for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";

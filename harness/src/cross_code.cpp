@@ -73,6 +73,40 @@ bool keeps_trajectory(const Case& c) {
   return compares_trajectory(c) || c.kind == TestKind::stack || c.kind == TestKind::cohesion;
 }
 
+CodeResults run_reference(const Scenario& s, const ReferenceCode& code, const ReferenceContext& context) {
+  CodeResults out;
+  out.code = code.name;
+  out.variant = code.variant;
+  out.description = code.description;
+  out.results.resize(s.cases.size());
+  std::vector<NormalModel> models;
+  for (const Case& c : s.cases)
+    if (std::find(models.begin(), models.end(), c.model) == models.end()) models.push_back(c.model);
+  for (NormalModel model : models) {
+    std::vector<std::size_t> indices;
+    std::vector<Case> group;
+    for (std::size_t k = 0; k < s.cases.size(); ++k)
+      if (s.cases[k].model == model) {
+        indices.push_back(k);
+        group.push_back(s.cases[k]);
+      }
+    ReferenceContext c = context;
+    c.work_dir = (std::filesystem::absolute(context.work_dir) / to_string(model)).string();
+    std::filesystem::create_directories(c.work_dir);
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<RunOutput> outputs = code.run_group(group, c);
+    out.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (outputs.size() != group.size()) throw std::logic_error("run_reference: the adapter returned a wrong count");
+    for (std::size_t n = 0; n < indices.size(); ++n) {
+      CaseResult& r = out.results[indices[n]];
+      r.run = std::move(outputs[n]);
+      r.source = &s.cases[indices[n]];
+      if (r.run.status == "ok") r.observables = extract_observables(s.cases[indices[n]], r.run.trajectory);
+    }
+  }
+  return out;
+}
+
 // The solver's cost per case and step (two to six bodies), measured; scheduling only.
 constexpr double kSolverCaseStepSeconds = 1e-6;
 

@@ -28,6 +28,12 @@ int main(int argc, char** argv) {
                                             "observables.json, and the scenario's results.json/results.md");
   run->add_option("FILE", file, "scenario file (.toml)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", run_out, "output folder")->required();
+  RunCommandOptions run_options;
+  run->add_option("--code", run_options.code, "solver (default) or a reference code: lammps, yade, bullet");
+  run->add_option("--mpi", run_options.mpi_ranks, "with --code lammps: run lmp under mpirun -np N")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--timeout", run_options.timeout_seconds, "seconds per reference process (default 3600)")
+      ->check(CLI::PositiveNumber);
 
   MatrixCommandOptions verify_options;
   verify_options.out_dir = "reports/verify";
@@ -108,7 +114,12 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : kExitBadInput;
   }
   try {
-    if (*run) return run_command(file, run_out, threads);
+    if (*run) {
+      run_options.file = file;
+      run_options.out_dir = run_out;
+      run_options.threads = threads;
+      return run_command(run_options);
+    }
     if (*nightly) {
       nightly_options.threads = threads;
       return nightly_command(nightly_options, db_path);

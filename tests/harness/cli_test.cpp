@@ -161,3 +161,24 @@ TEST(Cli, IdenticalInputsOfTwoVariantsRunOnce) {
 }
 
 }  // namespace
+
+namespace {
+
+// A scenario handed to LAMMPS under MPI: the same deck, run by `mpirun -np 2 lmp`.
+TEST(Cli, RunThroughLammpsUnderMpi) {
+  if (std::system("command -v lmp > /dev/null 2>&1 && command -v mpirun > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "lmp or mpirun not installed";
+  const fs::path dir = fresh_dir("mpi");
+  std::ofstream(dir / "impact.toml") << kImpact;
+  const Result r = demcheck("run " + (dir / "impact.toml").string() + " --out " + (dir / "out").string() +
+                            " --code lammps --mpi 2");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(read(dir / "out" / "work" / "hertz" / "log.lammps").find("on 2 procs"), std::string::npos);
+  EXPECT_NE(read(dir / "out" / "results.json").find("\"code\": \"lammps\""), std::string::npos);
+  const Result bad = demcheck("run " + (dir / "impact.toml").string() + " --out " + (dir / "bad").string() +
+                              " --mpi 2");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--mpi 2 needs --code lammps"), std::string::npos) << bad.output;
+}
+
+}  // namespace

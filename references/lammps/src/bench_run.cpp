@@ -110,11 +110,6 @@ std::string error_in(const fs::path& p) {
 
 }  // namespace
 
-std::string mpirun_program() {
-  const char* env = std::getenv("DEMCHECK_MPIRUN");
-  return env != nullptr && *env != '\0' ? std::string(env) : std::string("mpirun");
-}
-
 void parse_bench_log(const std::string& text, BenchRun& run) {
   std::istringstream in(text);
   ThermoColumns columns;
@@ -189,20 +184,10 @@ BenchRun run_many_spheres(const ManySpheres& m, int ranks, const std::string& wo
   std::error_code ignored;
   fs::remove(lammps_log, ignored);  // never read a previous run's log
 
-  std::vector<std::string> argv = {program, "-in", "in.lammps", "-log", "log.lammps", "-screen", "none"};
-  // One thread per rank; OpenMPI refuses root without the two ALLOW variables (other MPIs ignore
-  // them), and refuses more ranks than cores unless oversubscription is allowed.
-  std::vector<std::string> environment = {"OMP_NUM_THREADS=1"};
-  if (ranks > 1) {
-    argv.insert(argv.begin(), {launcher, "-np", std::to_string(ranks)});
-    environment.push_back("OMPI_ALLOW_RUN_AS_ROOT=1");
-    environment.push_back("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1");
-    if (static_cast<unsigned>(ranks) > std::thread::hardware_concurrency())
-      environment.push_back("OMPI_MCA_rmaps_base_oversubscribe=1");
-  }
-  const ProcessResult r = run_process(argv, dir.string(), screen.string(), timeout_seconds, environment);
+  const Launch launch = lmp_launch({"-in", "in.lammps", "-log", "log.lammps", "-screen", "none"}, ranks);
+  const ProcessResult r = run_process(launch.argv, dir.string(), screen.string(), timeout_seconds, launch.environment);
   run.wall_seconds = r.wall_seconds;
-  const std::string what = ranks > 1 ? fmt::format("{} -np {} {}", launcher, ranks, program) : program;
+  const std::string& what = launch.what;
   if (!r.started || r.timed_out || r.exit_code != 0) {
     std::string error = error_in(lammps_log);
     if (error.empty()) error = error_in(screen);

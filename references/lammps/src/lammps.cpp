@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "demcheck/harness/file_io.h"
 #include "demcheck/harness/subprocess.h"
@@ -73,13 +74,15 @@ std::vector<RunOutput> run_group(const std::vector<Case>& group, const Reference
     return out;
   };
   const std::string program = lmp_program();
-  if (find_in_path(program).empty()) {
-    for (std::size_t k : runnable_index) {
-      out[k].status = "unavailable";
-      out[k].log = program + " not found in PATH";
+  const std::string launcher = context.mpi_ranks > 1 ? mpirun_program() : program;
+  for (const std::string& needed : {program, launcher})
+    if (find_in_path(needed).empty()) {
+      for (std::size_t k : runnable_index) {
+        out[k].status = "unavailable";
+        out[k].log = needed + " not found in PATH";
+      }
+      return out;
     }
-    return out;
-  }
   for (const Case& c : runnable)
     if (!same_run_settings(c, runnable.front()))
       return fail_all("the cases of one group differ in dt, duration, settle_time, gravity_start or record_every");
@@ -97,10 +100,11 @@ std::vector<RunOutput> run_group(const std::vector<Case>& group, const Reference
   } catch (const std::exception& e) {
     return fail_all(fmt::format("cannot write the deck {}: {}", input.string(), e.what()));
   }
-  const ProcessResult r = run_process({program, "-in", "in.lammps", "-log", "log.lammps", "-screen", "none"},
-                                      dir.string(), screen.string(), context.timeout_seconds, {"OMP_NUM_THREADS=1"});
+  const Launch launch = lmp_launch({"-in", "in.lammps", "-log", "log.lammps", "-screen", "none"}, context.mpi_ranks);
+  const ProcessResult r =
+      run_process(launch.argv, dir.string(), screen.string(), context.timeout_seconds, launch.environment);
   const std::string files = fmt::format("; input: {}; LAMMPS log: {}", input.string(), lammps_log.string());
-  if (!r.started || r.timed_out || r.exit_code != 0) return fail_all(describe_failure(r, program) + files);
+  if (!r.started || r.timed_out || r.exit_code != 0) return fail_all(describe_failure(r, launch.what) + files);
 
   const detail::Layout layout = detail::make_layout(runnable, mapping);
   const std::vector<std::size_t> block = detail::block_of_cases(layout, runnable.size());
@@ -187,6 +191,30 @@ std::string version() {
 std::string lmp_program() {
   const char* env = std::getenv("DEMCHECK_LMP");
   return env != nullptr && *env != '\0' ? std::string(env) : std::string("lmp");
+}
+
+std::string mpirun_program() {
+  const char* env = std::getenv("DEMCHECK_MPIRUN");
+  return env != nullptr && *env != '\0' ? std::string(env) : std::string("mpirun");
+}
+
+Launch lmp_launch(const std::vector<std::string>& arguments, int ranks) {
+  Launch l;
+  const std::string program = lmp_program();
+  l.argv.push_back(program);
+  l.argv.insert(l.argv.end(), arguments.begin(), arguments.end());
+  l.environment = {"OMP_NUM_THREADS=1"};
+  l.what = program;
+  if (ranks > 1) {
+    const std::string launcher = mpirun_program();
+    l.argv.insert(l.argv.begin(), {launcher, "-np", std::to_string(ranks)});
+    l.environment.push_back("OMPI_ALLOW_RUN_AS_ROOT=1");
+    l.environment.push_back("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1");
+    if (static_cast<unsigned>(ranks) > std::thread::hardware_concurrency())
+      l.environment.push_back("OMPI_MCA_rmaps_base_oversubscribe=1");
+    l.what = fmt::format("{} -np {} {}", launcher, ranks, program);
+  }
+  return l;
 }
 
 ReferenceCode reference_code(Mapping mapping) {

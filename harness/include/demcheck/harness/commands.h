@@ -22,8 +22,16 @@ struct MatrixCommandOptions {
   double timeout_seconds = 300.0;    // per reference process
 };
 
-// `demcheck run FILE --out DIR`: one scenario through the solver, per-case files and its table.
-int run_command(const std::string& file, const std::string& out_dir, int threads);
+// `demcheck run FILE --out DIR [--code lammps [--mpi N]]`: one scenario through the solver (or one
+// reference code, LAMMPS under `mpirun -np N` with --mpi), per-case files and its table.
+struct RunCommandOptions {
+  std::string file, out_dir;
+  int threads = 1;
+  std::string code = "solver";       // or a reference code's name (lammps, yade, bullet)
+  int mpi_ranks = 1;                 // LAMMPS only
+  double timeout_seconds = 3600.0;
+};
+int run_command(const RunCommandOptions& options);
 
 // `demcheck verify`: the whole matrix and the report folder (docs/report-data.md).
 int verify_command(const MatrixCommandOptions& options);

@@ -46,6 +46,10 @@ struct MatrixOptions {
 // Runs every scenario through the solver and every reference code. Independent work (a solver case,
 // a reference code's group of one scenario and one model) runs on `threads` workers; a reference group
 // is one process. The result is [scenario][code], the solver at index 0.
+// One scenario through one reference code, one group (process) per model, in this thread; the
+// trajectories are kept. `context.work_dir` gets a folder per model. For `demcheck run --code`.
+CodeResults run_reference(const Scenario& s, const ReferenceCode& code, const ReferenceContext& context);
+
 std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& scenarios,
                                                  const MatrixOptions& options);
 

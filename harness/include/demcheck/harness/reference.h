@@ -17,6 +17,7 @@ namespace demcheck {
 struct ReferenceContext {
   std::string work_dir;             // a folder of this group's own: inputs, logs and outputs stay here
   double timeout_seconds = 300.0;   // per process
+  int mpi_ranks = 1;                // a code that can (LAMMPS) runs under `mpirun -np mpi_ranks`
 };
 
 using GroupRunner = std::function<std::vector<RunOutput>(const std::vector<Case>& group, const ReferenceContext&)>;

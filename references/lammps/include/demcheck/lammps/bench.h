@@ -64,9 +64,6 @@ struct BenchRun {
 // `mpirun -np ranks lmp` (ranks > 1), with OMP_NUM_THREADS=1, a timeout, and reads the log back.
 BenchRun run_many_spheres(const ManySpheres& m, int ranks, const std::string& work_dir, double timeout_seconds);
 
-// The MPI launcher: $DEMCHECK_MPIRUN if set and non-empty, else "mpirun".
-std::string mpirun_program();
-
 // Reads the thermo rows and the "Loop time" line of a log.lammps written by the benchmark deck into
 // `run` (ranks, atoms and steps from the Loop time line). Throws std::runtime_error naming the line
 // ("log.lammps:LINE: ...") on a malformed row, a missing thermo header or a missing Loop time line.

@@ -25,6 +25,20 @@ ReferenceCode reference_code(Mapping mapping);
 // The program name used: $DEMCHECK_LMP if set and non-empty, else "lmp".
 std::string lmp_program();
 
+// The MPI launcher: $DEMCHECK_MPIRUN if set and non-empty, else "mpirun".
+std::string mpirun_program();
+
+// The command line and environment that run `lmp <arguments>` on `ranks` MPI ranks: plain for one
+// rank, else `mpirun -np ranks` ($DEMCHECK_MPIRUN, else "mpirun") with one thread per rank.
+// OpenMPI refuses root without its two ALLOW variables (other MPIs ignore them) and refuses more
+// ranks than cores unless oversubscription is allowed.
+struct Launch {
+  std::vector<std::string> argv;
+  std::vector<std::string> environment;
+  std::string what;  // for messages: "lmp" or "mpirun -np 2 lmp"
+};
+Launch lmp_launch(const std::vector<std::string>& arguments, int ranks);
+
 // Why LAMMPS cannot run this case ("" = it can): Flores, constant/Perko/our DMT cohesion, a box,
 // fixed or prescribed spheres, a plate not facing +z, one-step tangential history, rolling or
 // twisting resistance between two spheres (not extracted).
