@@ -104,6 +104,8 @@ int main(int argc, char** argv) {
   bench->add_flag("!--no-lammps", bench_options.lammps, "the solver only");
   bench->add_option("--repeat", bench_options.repeat, "runs per figure, the fastest kept (default 3)")
       ->check(CLI::PositiveNumber);
+  bench->add_option("--rolling-friction", bench_options.rolling_friction, "mu_r of the beads (default 0.09)")
+      ->check(CLI::NonNegativeNumber);
   bench->add_flag("--scaling", bench_options.scaling, "also 1k, 10k and 100k spheres: cost per particle-step");
   bench->add_option("--json", bench_options.json_path, "write the figures as JSON");
   bench->add_option("--work", bench_options.work_dir, "folder for the LAMMPS decks and logs (default reports/bench)");
