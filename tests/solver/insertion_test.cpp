@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "demcheck/solver/insertion.h"
+#include "glass_beads.h"
 
 namespace {
 
@@ -52,31 +53,10 @@ TEST(Insertion, TooFullARegionIsAnError) {
 TEST(Insertion, CloudSettlesBelowTheThreshold) {
   const CloudSpec spec = beads(40, 5);
   const Cloud cloud = random_cloud(spec);
-  Material glass;
-  glass.young = 70e6;
-  glass.poisson = 0.24;
-  glass.restitution = 0.3;
-  glass.friction = 0.16;
-  glass.rolling_friction = 0.09;
-  std::vector<Body> bodies;
-  const demcheck::Vec3 normals[3] = {demcheck::Vec3::UnitX(), demcheck::Vec3::UnitY(), demcheck::Vec3::UnitZ()};
-  for (int axis = 0; axis < 3; ++axis)
-    for (int side = 0; side < 2; ++side) {
-      Body p;
-      p.shape = Shape::plate;
-      p.material = glass;
-      p.position = side == 0 ? spec.lo : spec.hi;
-      p.plate_normal = side == 0 ? normals[axis] : demcheck::Vec3(-normals[axis]);
-      bodies.push_back(p);
-    }
-  for (std::size_t k = 0; k < cloud.centres.size(); ++k) {
-    Body b;
-    b.material = glass;
-    b.radius = cloud.radii[k];
-    b.mass = 2500.0 * 4.0 / 3.0 * M_PI * std::pow(b.radius, 3);
-    b.position = cloud.centres[k];
-    bodies.push_back(b);
-  }
+  const Material glass = demcheck::test::glass(0.3);
+  std::vector<Body> bodies = demcheck::test::box_walls(spec.lo, spec.hi, glass);
+  for (std::size_t k = 0; k < cloud.centres.size(); ++k)
+    bodies.push_back(demcheck::test::bead(cloud.centres[k], cloud.radii[k], glass));
   Settings settings;
   settings.model = NormalModel::hertz;
   settings.dt = 2e-6;

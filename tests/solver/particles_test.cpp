@@ -10,40 +10,17 @@
 #include "demcheck/harness/runner.h"
 #include "demcheck/harness/scenario.h"
 #include "demcheck/solver/particles.h"
+#include "glass_beads.h"
 
 namespace {
 
 using namespace demcheck;
 using namespace demcheck::solver;
 
-Material glass() {
-  Material m;
-  m.young = 70e6;
-  m.poisson = 0.24;
-  m.restitution = 0.97;
-  m.friction = 0.16;
-  m.rolling_friction = 0.09;
-  return m;
-}
+using demcheck::test::glass;
+using demcheck::test::plate;
 
-Body sphere(const Vec3& x, double r, const Material& m) {
-  Body b;
-  b.shape = Shape::sphere;
-  b.material = m;
-  b.radius = r;
-  b.mass = 2500.0 * 4.0 / 3.0 * M_PI * r * r * r;
-  b.position = x;
-  return b;
-}
-
-Body plate(const Vec3& p, const Vec3& n, const Material& m) {
-  Body b;
-  b.shape = Shape::plate;
-  b.material = m;
-  b.position = p;
-  b.plate_normal = n;
-  return b;
-}
+Body sphere(const Vec3& x, double r, const Material& m) { return demcheck::test::bead(x, r, m); }
 
 // A seeded random cloud of spheres (std::mt19937_64: this test's own, not insertion.h) (radii 0.4 to 0.6 mm) in a 1 cm box, overlapping freely.
 std::vector<Body> random_cloud(int count, unsigned seed, bool with_floor) {

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace demcheck {
@@ -24,6 +25,14 @@ void write_file_atomically(const std::string& path, const std::string& content) 
     std::filesystem::remove(tmp);
     throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
   }
+}
+
+std::string read_output_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("missing output " + path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace demcheck

@@ -25,13 +25,7 @@ namespace fs = std::filesystem;
 
 constexpr double kVersionTimeout = 30.0;  // [s] `lmp -h`
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error("missing output " + p.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_text(const fs::path& p) { return read_output_file(p.string()); }
 
 bool same_run_settings(const Case& a, const Case& b) {
   return a.dt == b.dt && a.duration == b.duration && a.settle_time == b.settle_time &&
