@@ -172,7 +172,22 @@ int bench_command(const BenchOptions& options) {
   std::cout << fmt::format("{:<8} {:>7} {:>10} {:>7} {:>18} {:>18} {:>10}\n", "code", "threads", "particles", "steps",
                            "contacts/particle", "particle-steps/s", "ns/p-step");
   // Each figure is the fastest of `repeat` runs: on a shared machine the slowest runs measure the
-  // neighbours. Every repeat must give the same physics (the solver: the same bits).
+  // neighbours. The rounds interleave the codes (solver 1, 2 threads, LAMMPS 1, 2 ranks, then again),
+  // so that a slow spell of the machine does not fall on one code only. Every repeat must give the
+  // same physics (the solver: the same bits).
+  auto keep_faster = [](Measured& best, Measured again) {
+    if (best.status != "ok") return;
+    if (again.status != "ok") {
+      best = again;
+      return;
+    }
+    if (again.code == "solver" && again.kinetic_energy != best.kinetic_energy) {
+      best.status = "failed";
+      best.log = "a repeat of the same deck gave other bits";
+      return;
+    }
+    if (again.seconds < best.seconds) best = again;
+  };
   auto fastest = [&](auto&& run_once) {
     Measured best = run_once();
     for (int k = 1; k < options.repeat && best.status == "ok"; ++k) {
@@ -188,16 +203,19 @@ int bench_command(const BenchOptions& options) {
     return best;
   };
   std::vector<Measured> all;
-  for (int t : options.threads) {
-    all.push_back(fastest([&] { return run_solver_bench(deck, t); }));
-    print_row(all.back());
+  auto lammps_dir = [&](int t) { return (fs::path(options.work_dir) / fmt::format("lammps-np{}", t)).string(); };
+  for (int round = 0; round < options.repeat; ++round) {
+    std::size_t at = 0;
+    auto take = [&](Measured m) {
+      if (round == 0) all.push_back(std::move(m));
+      else keep_faster(all[at], std::move(m));
+      ++at;
+    };
+    for (int t : options.threads) take(run_solver_bench(deck, t));
+    if (options.lammps)
+      for (int t : options.threads) take(run_lammps_bench(deck, t, lammps_dir(t)));
   }
-  if (options.lammps)
-    for (int t : options.threads) {
-      const std::string dir = (fs::path(options.work_dir) / fmt::format("lammps-np{}", t)).string();
-      all.push_back(fastest([&] { return run_lammps_bench(deck, t, dir); }));
-      print_row(all.back());
-    }
+  for (const Measured& m : all) print_row(m);
   auto find = [&](const std::string& code, int threads) -> const Measured* {
     for (const Measured& m : all)
       if (m.code == code && m.threads == threads && m.status == "ok") return &m;
