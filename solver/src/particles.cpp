@@ -161,13 +161,14 @@ void ParticleSystem::contact_pass() {
     }
     s.touching = true;
     const PairLaw& pair = laws_[s.law];
+    const OverlapRoots overlap = overlap_roots(g.overlap);
     const NormalForce normal =
-        normal_force(pair.law.normal, g.overlap, g.normal_speed, s.state.impact_speed, settings_.no_tension);
+        normal_force(pair.law.normal, overlap, g.normal_speed, s.state.impact_speed, settings_.no_tension);
     const double cohesion = cohesion_force(pair.coefficients.cohesion, pair.properties.radius_eff);
     // Coulomb limit |F_t| <= mu_s |F_n + F_c| with F_c = -C n (P-eq chono_ftmax).
     const double coulomb_limit = pair.coefficients.friction * std::abs(normal.total() - cohesion);
     const TangentialForce tangential =
-        tangential_force(pair.law.tangential, g, s.state.tangential_displacement, coulomb_limit, settings_.dt,
+        tangential_force(pair.law.tangential, g, overlap, s.state.tangential_displacement, coulomb_limit, settings_.dt,
                          settings_.tangential, settings_.coulomb_reset);
     s.state.tangential_displacement = tangential.displacement;
     s.normal = g.normal;

@@ -64,12 +64,13 @@ void System::add_contact(const ContactKey& key, const ContactGeometry& g, const 
     // Chrono does (SPEC 9). Impacts faster than v_c keep their own speed.
     state.impact_speed = std::max(-g.normal_speed, settings_.characteristic_velocity);
   }
-  const NormalForce normal = normal_force(pair.law.normal, g.overlap, g.normal_speed, state.impact_speed,
+  const OverlapRoots overlap = overlap_roots(g.overlap);
+  const NormalForce normal = normal_force(pair.law.normal, overlap, g.normal_speed, state.impact_speed,
                                           settings_.no_tension);
   const double cohesion = cohesion_force(pair.coefficients.cohesion, pair.properties.radius_eff);
   // Coulomb limit |F_t| <= mu_s |F_n + F_c| with F_c = -C n (P-eq chono_ftmax).
   const double coulomb_limit = pair.coefficients.friction * std::abs(normal.total() - cohesion);
-  const TangentialForce tangential = tangential_force(pair.law.tangential, g, state.tangential_displacement,
+  const TangentialForce tangential = tangential_force(pair.law.tangential, g, overlap, state.tangential_displacement,
                                                       coulomb_limit, settings_.dt, settings_.tangential,
                                                       settings_.coulomb_reset);
   state.tangential_displacement = tangential.displacement;

@@ -29,6 +29,32 @@ inline double power(double x, double exponent) {
   return std::pow(x, exponent);
 }
 
+// The overlap with its square and fourth roots, taken once per contact so that the normal and
+// tangential laws share them (a Hertz contact needs delta^(3/2), delta^(1/4), delta^(1/2), delta^(1/4)).
+struct OverlapRoots {
+  double overlap = 0.0;
+  double root = 0.0;         // sqrt(delta)
+  double fourth_root = 0.0;  // sqrt(sqrt(delta))
+};
+
+inline OverlapRoots overlap_roots(double overlap) {
+  OverlapRoots r;
+  r.overlap = overlap;
+  r.root = std::sqrt(overlap);
+  r.fourth_root = std::sqrt(r.root);
+  return r;
+}
+
+// delta^p from the roots: the same values as power(delta, p).
+inline double power(const OverlapRoots& r, double exponent) {
+  if (exponent == 0.0) return 1.0;
+  if (exponent == 1.0) return r.overlap;
+  if (exponent == 0.5) return r.root;
+  if (exponent == 1.5) return r.overlap * r.root;
+  if (exponent == 0.25) return r.fourth_root;
+  return std::pow(r.overlap, exponent);
+}
+
 namespace detail {
 constexpr double kPi = 3.14159265358979323846;
 // e -> 0 uses ln(eps): finite, near-critical damping instead of an infinite one (SPEC 2 "Limits").
@@ -94,7 +120,7 @@ struct NormalForce {
   double total() const { return elastic + dissipative; }
 };
 
-inline NormalForce normal_force(const NormalParameters& p, double overlap, double normal_speed,
+inline NormalForce normal_force(const NormalParameters& p, const OverlapRoots& overlap, double normal_speed,
                                 double impact_speed, bool no_tension) {
   NormalForce f;
   f.elastic = p.stiffness * power(overlap, p.elastic_exponent);
@@ -104,6 +130,11 @@ inline NormalForce normal_force(const NormalParameters& p, double overlap, doubl
   // The attractive end of a Hooke or Hertz contact keeps e' = e (SPEC 2); no_tension removes it.
   if (no_tension && f.total() < 0.0) f.dissipative = -f.elastic;
   return f;
+}
+
+inline NormalForce normal_force(const NormalParameters& p, double overlap, double normal_speed,
+                                double impact_speed, bool no_tension) {
+  return normal_force(p, overlap_roots(overlap), normal_speed, impact_speed, no_tension);
 }
 
 }  // namespace demcheck::solver

@@ -53,16 +53,18 @@ inline Vec3 project_onto_tangent_plane(const Vec3& displacement, const Vec3& nor
 // F_t' = -k_t delta_n^s delta_t - g_t delta_n^q v_t; if |F_t'| > coulomb_limit the force is scaled
 // to the limit along F_t' and delta_t reset so that the spring alone (CoulombReset::spring) or
 // spring plus dashpot (spring_and_dashpot) give that force (see types.h).
+// `overlap` holds g.overlap and its roots (normal.h), shared with the normal law.
 inline TangentialForce tangential_force(const TangentialParameters& p, const ContactGeometry& g,
-                                        const Vec3& stored_displacement, double coulomb_limit, double dt,
-                                        TangentialMode mode, CoulombReset reset = CoulombReset::spring) {
+                                        const OverlapRoots& overlap, const Vec3& stored_displacement,
+                                        double coulomb_limit, double dt, TangentialMode mode,
+                                        CoulombReset reset = CoulombReset::spring) {
   TangentialForce t;
   const Vec3 carried = mode == TangentialMode::multistep
                            ? project_onto_tangent_plane(stored_displacement, g.normal)
                            : Vec3::Zero();
   t.displacement = carried + g.tangential_velocity * dt;
-  const double spring = p.stiffness * power(g.overlap, p.stiffness_exponent);
-  const double dashpot = p.damping * power(g.overlap, p.damping_exponent);
+  const double spring = p.stiffness * power(overlap, p.stiffness_exponent);
+  const double dashpot = p.damping * power(overlap, p.damping_exponent);
   const Vec3 trial = -spring * t.displacement - dashpot * g.tangential_velocity;
   const double trial_magnitude = trial.norm();
   if (trial_magnitude > coulomb_limit) {
@@ -75,6 +77,12 @@ inline TangentialForce tangential_force(const TangentialParameters& p, const Con
     t.force = trial;
   }
   return t;
+}
+
+inline TangentialForce tangential_force(const TangentialParameters& p, const ContactGeometry& g,
+                                        const Vec3& stored_displacement, double coulomb_limit, double dt,
+                                        TangentialMode mode, CoulombReset reset = CoulombReset::spring) {
+  return tangential_force(p, g, overlap_roots(g.overlap), stored_displacement, coulomb_limit, dt, mode, reset);
 }
 
 }  // namespace demcheck::solver
