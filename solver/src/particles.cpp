@@ -69,6 +69,10 @@ ParticleSystem::ParticleSystem(std::vector<Body> bodies, Settings settings, Part
       smallest = std::min(smallest, b.radius);
     }
   }
+  std::map<decltype(law_class(specs_[0])), int> classes;
+  class_of_.resize(n);
+  for (std::size_t k = 0; k < n; ++k)
+    class_of_[k] = classes.emplace(law_class(specs_[k]), static_cast<int>(classes.size())).first->second;
   skin_ = options.skin > 0.0 ? options.skin : (std::isfinite(smallest) ? kDefaultSkinPerDiameter * 2.0 * smallest : 0.0);
   rebuild();
 }
@@ -89,14 +93,7 @@ void ParticleSystem::rebuild() {
       if (radius_[s] - (position_[s] - position_[p]).dot(plate_normal_[p]) > -skin_) keys.push_back({s, p});
   std::sort(keys.begin(), keys.end());
 
-  // Laws by class of the two bodies, history by body pair.
-  std::map<decltype(law_class(specs_[0])), int> classes;
-  std::vector<int> class_of(specs_.size());
-  for (std::size_t k = 0; k < specs_.size(); ++k)
-    class_of[k] = classes.emplace(law_class(specs_[k]), static_cast<int>(classes.size())).first->second;
-  std::map<std::pair<int, int>, int> law_index;
-  for (const Slot& s : slots_) law_index.emplace(std::make_pair(class_of[s.key.i], class_of[s.key.j]), s.law);
-
+  // Laws by class of the two bodies (built once per pair of classes), history by body pair.
   std::vector<Slot> next(keys.size());
   std::size_t old = 0;
   for (std::size_t k = 0; k < keys.size(); ++k) {
@@ -107,11 +104,11 @@ void ParticleSystem::rebuild() {
       s = slots_[old];  // history, law and last forces
       continue;
     }
-    const auto pair_class = std::make_pair(class_of[s.key.i], class_of[s.key.j]);
-    auto found = law_index.find(pair_class);
-    if (found == law_index.end()) {
+    const auto pair_class = std::make_pair(class_of_[s.key.i], class_of_[s.key.j]);
+    auto found = law_of_classes_.find(pair_class);
+    if (found == law_of_classes_.end()) {
       laws_.push_back(make_pair_law(specs_[s.key.i], specs_[s.key.j], settings_));
-      found = law_index.emplace(pair_class, static_cast<int>(laws_.size()) - 1).first;
+      found = law_of_classes_.emplace(pair_class, static_cast<int>(laws_.size()) - 1).first;
     }
     s.law = found->second;
   }

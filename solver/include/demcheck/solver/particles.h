@@ -13,6 +13,8 @@
 // Spheres' orientations are not integrated (a sphere's contact geometry does not depend on it).
 #pragma once
 
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "demcheck/solver/neighbor.h"
@@ -95,6 +97,8 @@ class ParticleSystem {
   std::vector<int> spheres_, plates_;
   std::vector<Vec3> built_at_;  // positions at the last rebuild
   std::vector<PairLaw> laws_;
+  std::vector<int> class_of_;                           // bodies equal in all a law depends on share a class
+  std::map<std::pair<int, int>, int> law_of_classes_;   // (class i, class j) -> laws_ index
   std::vector<Slot> slots_;               // sorted by key
   std::vector<SlotLoad> slot_loads_;      // slots_[k]'s loads
   std::vector<int> body_start_, body_slots_;  // per body, its slots in key order (slot * 2 + side)
