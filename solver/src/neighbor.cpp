@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace demcheck::solver {
 
@@ -35,6 +37,9 @@ Grid make_grid(const SphereCloud& cloud, double cutoff) {
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
   Vec3 hi = -lo;
   for (int s : *cloud.spheres) {
+    if (!(*cloud.positions)[s].allFinite() || !std::isfinite((*cloud.radii)[s]))
+      throw std::runtime_error("neighbour search: the position or radius of body " + std::to_string(s) +
+                               " is not finite (the run diverged)");
     lo = lo.cwiseMin((*cloud.positions)[s]);
     hi = hi.cwiseMax((*cloud.positions)[s]);
   }

@@ -64,6 +64,13 @@ TEST(NeighbourList, SameCandidatesAsBruteForceOnRandomClouds) {
   }
 }
 
+TEST(NeighbourList, ANonFinitePositionIsAnError) {
+  std::vector<int> spheres{0, 1};
+  std::vector<Vec3> x{Vec3::Zero(), Vec3(std::nan(""), 0, 0)};
+  std::vector<double> r{1e-3, 1e-3};
+  EXPECT_THROW(sphere_pairs_within({&spheres, &x, &r}, 1e-4, 1), std::runtime_error);
+}
+
 // Every step of a short run: the touching pairs the list finds are exactly the overlapping pairs
 // among all N^2 and all sphere-plate pairs (a missed candidate would show as a missing contact).
 TEST(NeighbourList, ContactSetMatchesBruteForceAtEveryStep) {

@@ -27,7 +27,8 @@ struct SphereCloud {
 
 // Every sphere pair i < j with |x_j - x_i| < r_i + r_j + skin, sorted by (i, j), through a grid of
 // cells no smaller than the largest cutoff 2 r_max + skin. The list does not depend on `threads`:
-// each sphere's partners are counted, then written, into its own stretch of the list.
+// each sphere's partners are counted, then written, into its own stretch of the list. Throws
+// std::runtime_error for a position that is not finite.
 std::vector<PairKey> sphere_pairs_within(const SphereCloud& cloud, double skin, int threads);
 
 // The same list by testing every pair (O(N^2)): the reference of the tests.
