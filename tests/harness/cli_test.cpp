@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_helpers.h"
 
 namespace {
@@ -179,6 +181,34 @@ TEST(Cli, RunThroughLammpsUnderMpi) {
                               " --mpi 2");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_NE(bad.output.find("--mpi 2 needs --code lammps"), std::string::npos) << bad.output;
+}
+
+}  // namespace
+
+namespace {
+
+// `demcheck bench` end to end on a small deck: the JSON carries the documented keys for every code
+// and thread count, the solver's threads agree to the bit, and both codes pass the physics check.
+TEST(Cli, BenchWritesTheFiguresAndChecksThePhysics) {
+  const fs::path dir = fresh_dir("bench");
+  const bool have_lammps = std::system("command -v lmp > /dev/null 2>&1 && command -v mpirun > /dev/null 2>&1") == 0;
+  const Result r = demcheck("bench --particles 512 --steps 200 --thermo 50 --repeat 1 --json " +
+                            (dir / "bench.json").string() + " --work " + (dir / "work").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("bit-identical to those of 1 thread"), std::string::npos) << r.output;
+  const nlohmann::json figures = nlohmann::json::parse(read(dir / "bench.json"));
+  ASSERT_EQ(figures.size(), 4u);  // solver 1 and 2 threads, LAMMPS 1 and 2 ranks
+  for (const auto& f : figures) {
+    for (const char* key : {"code", "threads", "particles", "steps", "contacts_per_particle", "particle_steps_per_s"})
+      EXPECT_TRUE(f.contains(key)) << key;
+    EXPECT_EQ(f["particles"], 512);
+    if (f["code"] == "solver" || have_lammps) {
+      EXPECT_EQ(f["status"], "ok") << f.dump();
+      EXPECT_GT(f["particle_steps_per_s"].get<double>(), 0.0);
+      EXPECT_NEAR(f["contacts"][0].get<double>(), 5.25, 1e-12);  // 8 x 8 x 8 lattice: 3 x 7 x 64 x 2 / 512
+    }
+  }
+  if (have_lammps) EXPECT_NE(r.output.find("same physics?"), std::string::npos);
 }
 
 }  // namespace
