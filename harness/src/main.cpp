@@ -100,7 +100,8 @@ int main(int argc, char** argv) {
   bench->add_option("--thermo", bench_options.thermo_every, "kinetic energy every this many steps (default 200)")
       ->check(CLI::PositiveNumber);
   bench->add_option("--threads", bench_options.threads, "solver threads and LAMMPS ranks to run (default 1,2)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
   bench->add_flag("!--no-lammps", bench_options.lammps, "the solver only");
   bench->add_option("--repeat", bench_options.repeat, "runs per figure, the fastest kept (default 3)")
       ->check(CLI::PositiveNumber);
