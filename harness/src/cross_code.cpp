@@ -25,10 +25,41 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string code_label(const CodeResults& c) { return demcheck::code_label(c.code, c.variant); }
 
-void finish_case(CaseResult& r, const Case& c) {
+// The observables of a finished run; the trajectory stays only where asked (all: `demcheck run`).
+void finish_case(CaseResult& r, const Case& c, bool keep_all_trajectories = false) {
   r.source = &c;
   if (r.run.status == "ok") r.observables = extract_observables(c, r.run.trajectory);
-  if (!keeps_trajectory(c)) r.run.trajectory = Trajectory{};
+  if (!keep_all_trajectories && !keeps_trajectory(c)) r.run.trajectory = Trajectory{};
+}
+
+// The models of a scenario's cases, in their first order: one group (process) each.
+std::vector<NormalModel> models_of(const Scenario& s) {
+  std::vector<NormalModel> models;
+  for (const Case& c : s.cases)
+    if (std::find(models.begin(), models.end(), c.model) == models.end()) models.push_back(c.model);
+  return models;
+}
+
+// One group through a reference code. An adapter that throws or returns a wrong number of cases
+// gives `failed` rows naming the work folder, never an aborted run.
+std::vector<RunOutput> run_group_checked(const ReferenceCode& code, const std::vector<Case>& group,
+                                         const ReferenceContext& context) {
+  std::vector<RunOutput> outputs;
+  std::string failure;
+  try {
+    outputs = code.run_group(group, context);
+    if (outputs.size() != group.size()) failure = "the adapter returned a wrong number of cases";
+  } catch (const std::exception& e) {
+    failure = std::string("the adapter threw: ") + e.what();
+  }
+  if (!failure.empty()) {
+    outputs.assign(group.size(), RunOutput{});
+    for (RunOutput& o : outputs) {
+      o.status = "failed";
+      o.log = failure + "; work folder: " + context.work_dir;
+    }
+  }
+  return outputs;
 }
 
 }  // namespace
@@ -79,10 +110,7 @@ CodeResults run_reference(const Scenario& s, const ReferenceCode& code, const Re
   out.variant = code.variant;
   out.description = code.description;
   out.results.resize(s.cases.size());
-  std::vector<NormalModel> models;
-  for (const Case& c : s.cases)
-    if (std::find(models.begin(), models.end(), c.model) == models.end()) models.push_back(c.model);
-  for (NormalModel model : models) {
+  for (NormalModel model : models_of(s)) {
     std::vector<std::size_t> indices;
     std::vector<Case> group;
     for (std::size_t k = 0; k < s.cases.size(); ++k)
@@ -94,14 +122,11 @@ CodeResults run_reference(const Scenario& s, const ReferenceCode& code, const Re
     c.work_dir = (std::filesystem::absolute(context.work_dir) / to_string(model)).string();
     std::filesystem::create_directories(c.work_dir);
     const auto start = std::chrono::steady_clock::now();
-    std::vector<RunOutput> outputs = code.run_group(group, c);
+    std::vector<RunOutput> outputs = run_group_checked(code, group, c);
     out.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (outputs.size() != group.size()) throw std::logic_error("run_reference: the adapter returned a wrong count");
     for (std::size_t n = 0; n < indices.size(); ++n) {
-      CaseResult& r = out.results[indices[n]];
-      r.run = std::move(outputs[n]);
-      r.source = &s.cases[indices[n]];
-      if (r.run.status == "ok") r.observables = extract_observables(s.cases[indices[n]], r.run.trajectory);
+      out.results[indices[n]].run = std::move(outputs[n]);
+      finish_case(out.results[indices[n]], s.cases[indices[n]], true);
     }
   }
   return out;
@@ -171,9 +196,7 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
       }
       if (si == 0 && references[ri].version) code.version = references[ri].version();
       // One group per model: the cases of a sweep, in one process.
-      std::vector<NormalModel> models;
-      for (const Case& c : s.cases)
-        if (std::find(models.begin(), models.end(), c.model) == models.end()) models.push_back(c.model);
+      std::vector<NormalModel> models = models_of(s);
       const bool whole = references[ri].one_group_per_scenario;
       if (whole) models.resize(1);
       for (NormalModel model : models) {
@@ -222,24 +245,8 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
                                  .string();
           std::filesystem::create_directories(context.work_dir);
           const auto start = std::chrono::steady_clock::now();
-          std::vector<RunOutput> outputs;
-          try {
-            outputs = references[ri].run_group(group, context);
-          } catch (const std::exception& e) {
-            outputs.assign(group.size(), RunOutput{});
-            for (RunOutput& o : outputs) {
-              o.status = "failed";
-              o.log = std::string("the adapter threw: ") + e.what() + "; work folder: " + context.work_dir;
-            }
-          }
+          std::vector<RunOutput> outputs = run_group_checked(references[ri], group, context);
           const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-          if (outputs.size() != group.size()) {
-            outputs.assign(group.size(), RunOutput{});
-            for (RunOutput& o : outputs) {
-              o.status = "failed";
-              o.log = "the adapter returned a wrong number of cases; work folder: " + context.work_dir;
-            }
-          }
           for (std::size_t n = 0; n < indices.size(); ++n) {
             cr.results[indices[n]].run = std::move(outputs[n]);
             finish_case(cr.results[indices[n]], sc.cases[indices[n]]);
