@@ -6,10 +6,8 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "demcheck/solver/cohesion.h"
 #include "demcheck/solver/rolling.h"
 #include "demcheck/solver/spinning.h"
-#include "demcheck/solver/tangential.h"
 #include "parallel.h"
 
 namespace demcheck::solver {
@@ -151,35 +149,20 @@ void ParticleSystem::contact_pass() {
       s.state = ContactState{};
       return;
     }
-    if (!s.touching) {
-      // Flores needs v_o > 0; a contact that starts at rest takes v_o = v_c, as System (SPEC 9).
-      s.state = ContactState{};
-      s.state.impact_speed = std::max(-g.normal_speed, settings_.characteristic_velocity);
-    }
+    if (!s.touching) s.state = new_contact_state(g, settings_);
     s.touching = true;
-    const PairLaw& pair = laws_[s.law];
-    const OverlapRoots overlap = overlap_roots(g.overlap);
-    const NormalForce normal =
-        normal_force(pair.law.normal, overlap, g.normal_speed, s.state.impact_speed, settings_.no_tension);
-    const double cohesion = cohesion_force(pair.coefficients.cohesion, pair.properties.radius_eff);
-    // Coulomb limit |F_t| <= mu_s |F_n + F_c| with F_c = -C n (P-eq chono_ftmax).
-    const double coulomb_limit = pair.coefficients.friction * std::abs(normal.total() - cohesion);
-    const TangentialForce tangential =
-        tangential_force(pair.law.tangential, g, overlap, s.state.tangential_displacement, coulomb_limit, settings_.dt,
-                         settings_.tangential, settings_.coulomb_reset);
-    s.state.tangential_displacement = tangential.displacement;
+    const ContactForces f = contact_forces(laws_[s.law], g, s.state, settings_);
     s.normal = g.normal;
     s.overlap = g.overlap;
-    s.normal_force = normal.total();
-    s.cohesion = cohesion;
-    s.tangential_force = tangential.force;
-    s.sliding = tangential.sliding;
-    // as System::add_contact: F_on_j = (F_n - F_c) n + F_t
+    s.normal_force = f.normal_force;
+    s.cohesion = f.cohesion;
+    s.tangential_force = f.tangential.force;
+    s.sliding = f.tangential.sliding;
     SlotLoad& load = slot_loads_[k];
     load.touching = true;
-    load.force_on_j = (normal.total() - cohesion) * g.normal + tangential.force;
-    load.torque_i = g.arm_i.cross(-load.force_on_j);
-    load.torque_j = g.arm_j.cross(load.force_on_j);
+    load.force_on_j = f.force_on_j;
+    load.torque_i = f.torque_i;
+    load.torque_j = f.torque_j;
   });
 }
 

@@ -3,11 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "demcheck/solver/cohesion.h"
 #include "demcheck/solver/geometry.h"
 #include "demcheck/solver/rolling.h"
 #include "demcheck/solver/spinning.h"
-#include "demcheck/solver/tangential.h"
 
 namespace demcheck::solver {
 
@@ -53,45 +51,28 @@ double System::inverse_inertia_scalar(int body) const {
   return 1.0 / principal_inertia(b).minCoeff();
 }
 
-// The fixed pipeline of one contact point: normal -> cohesion -> Coulomb limit -> tangential, then
-// the loads on both bodies. Rolling and spinning come after every contact force (add_resistance).
+// One contact point (contact.h), then the loads on both bodies. Rolling and spinning come after
+// every contact force (add_resistance).
 void System::add_contact(const ContactKey& key, const ContactGeometry& g, const PairLaw& pair,
                          std::map<ContactKey, ContactState>& next_states) {
   auto found = states_.find(key);
-  ContactState state = found != states_.end() ? found->second : ContactState{};
-  if (found == states_.end()) {
-    // Flores needs v_o > 0; a contact that starts at rest (tests 2, 5-7) takes v_o = v_c, as
-    // Chrono does (SPEC 9). Impacts faster than v_c keep their own speed.
-    state.impact_speed = std::max(-g.normal_speed, settings_.characteristic_velocity);
-  }
-  const OverlapRoots overlap = overlap_roots(g.overlap);
-  const NormalForce normal = normal_force(pair.law.normal, overlap, g.normal_speed, state.impact_speed,
-                                          settings_.no_tension);
-  const double cohesion = cohesion_force(pair.coefficients.cohesion, pair.properties.radius_eff);
-  // Coulomb limit |F_t| <= mu_s |F_n + F_c| with F_c = -C n (P-eq chono_ftmax).
-  const double coulomb_limit = pair.coefficients.friction * std::abs(normal.total() - cohesion);
-  const TangentialForce tangential = tangential_force(pair.law.tangential, g, overlap, state.tangential_displacement,
-                                                      coulomb_limit, settings_.dt, settings_.tangential,
-                                                      settings_.coulomb_reset);
-  state.tangential_displacement = tangential.displacement;
-
-  const Vec3 normal_force_on_j = (normal.total() - cohesion) * g.normal;
-  const Vec3 force_on_j = normal_force_on_j + tangential.force;
-  loads_[key.body_j].force += force_on_j;
-  loads_[key.body_i].force -= force_on_j;
-  loads_[key.body_i].torque += g.arm_i.cross(-force_on_j);
-  loads_[key.body_j].torque += g.arm_j.cross(force_on_j);
+  ContactState state = found != states_.end() ? found->second : new_contact_state(g, settings_);
+  const ContactForces f = contact_forces(pair, g, state, settings_);
+  loads_[key.body_j].force += f.force_on_j;
+  loads_[key.body_i].force -= f.force_on_j;
+  loads_[key.body_i].torque += f.torque_i;
+  loads_[key.body_j].torque += f.torque_j;
 
   ContactRecord record;
   record.key = key;
   record.normal = g.normal;
   record.overlap = g.overlap;
-  record.normal_force = normal_force_on_j;
-  record.cohesion_force = -cohesion * g.normal;
-  record.tangential_force = tangential.force;
-  record.sliding = tangential.sliding;
+  record.normal_force = f.normal_force_on_j;
+  record.cohesion_force = -f.cohesion * g.normal;
+  record.tangential_force = f.tangential.force;
+  record.sliding = f.tangential.sliding;
   contacts_.push_back(record);
-  if (bodies_[key.body_i].shape == Shape::sphere) resisted_.push_back({contacts_.size() - 1, g, normal.total()});
+  if (bodies_[key.body_i].shape == Shape::sphere) resisted_.push_back({contacts_.size() - 1, g, f.normal_force});
   next_states.emplace(key, state);
 }
 

@@ -10,6 +10,7 @@
 #include "demcheck/solver/geometry.h"
 #include "demcheck/solver/material.h"
 #include "demcheck/solver/models.h"
+#include "demcheck/solver/contact.h"
 #include "demcheck/solver/pair_law.h"
 
 namespace demcheck::solver {
@@ -20,12 +21,6 @@ struct ContactKey {
   int body_j = 0;
   int point = 0;
   auto operator<=>(const ContactKey&) const = default;
-};
-
-// Per-contact history, apart from the pair's parameters.
-struct ContactState {
-  Vec3 tangential_displacement = Vec3::Zero();  // delta_t
-  double impact_speed = 0.0;                    // v_o, approach speed when the contact began
 };
 
 // What one contact point did in the last force evaluation.
