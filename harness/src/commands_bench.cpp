@@ -190,16 +190,7 @@ int bench_command(const BenchOptions& options) {
   };
   auto fastest = [&](auto&& run_once) {
     Measured best = run_once();
-    for (int k = 1; k < options.repeat && best.status == "ok"; ++k) {
-      Measured again = run_once();
-      if (again.status != "ok") return again;
-      if (again.code == "solver" && again.kinetic_energy != best.kinetic_energy) {
-        again.status = "failed";
-        again.log = "a repeat of the same deck gave other bits";
-        return again;
-      }
-      if (again.seconds < best.seconds) best = again;
-    }
+    for (int k = 1; k < options.repeat && best.status == "ok"; ++k) keep_faster(best, run_once());
     return best;
   };
   std::vector<Measured> all;
@@ -249,7 +240,7 @@ int bench_command(const BenchOptions& options) {
   if (options.scaling) {
     std::cout << "\nscaling (solver, 1 thread" << (options.lammps ? "; LAMMPS, 1 rank" : "") << "): cost per particle-step\n";
     std::cout << fmt::format("{:<8} {:>10} {:>7} {:>12} {:>22}\n", "code", "particles", "steps", "ns/p-step",
-                             "peak memory/particle");
+                             "memory/particle");
     for (long n : {1000L, 10000L, 100000L}) {
       const long steps = std::clamp(20000000L / n, 200L, 20000L);
       const lammps::ManySpheres d = bench::glass_bead_lattice(n, steps, static_cast<int>(steps));
