@@ -251,6 +251,11 @@ def save(plt, fig, root, name):
     return rel
 
 
+def not_drawn(problems):
+    """The caption's tail naming what could not be drawn ("" when everything was)."""
+    return " Not drawn: " + "; ".join(problems) + "." if problems else ""
+
+
 def series_kwargs(styles, label, model, n_points):
     return dict(color=styles.colour(label), linestyle=styles.linestyle(model), lw=1.2,
                 marker=styles.marker(model) if n_points <= SPARSE_SERIES else None, markersize=3.5)
@@ -563,8 +568,7 @@ def motion_figure(plt, ctx, test, model, trajectories):
                "trajectories." % (test, model,
                                   "along the launch direction" if along else "as norms (no launch velocity)",
                                   torque_text))
-    if problems:
-        caption += " Not drawn: " + "; ".join(problems) + "."
+    caption += not_drawn(problems)
     return rel, "%s, %s" % (test.capitalize(), model), caption
 
 
@@ -625,8 +629,7 @@ def plot_cohesion(plt, ctx):
     caption = ("Per model: the normal force (f_n, cohesion included, projected on the contact normal) and the "
                "overlap of "
                "the contact against time, one line per case (colour) and code (line style); gaps: no contact.")
-    if problems:
-        caption += " Not drawn: " + "; ".join(problems) + "."
+    caption += not_drawn(problems)
     return [(rel, "Cohesion: normal force and overlap", caption)]
 
 
@@ -705,8 +708,7 @@ def plot_stack(plt, ctx):
     caption = ("Left: z of each sphere at the last kept frame, per code (colour) and model (marker), side by "
                "side. Right: the largest lateral distance sqrt(x^2 + y^2) of any sphere from the column's "
                "axis against time.")
-    if problems:
-        caption += " Not drawn: " + "; ".join(problems) + "."
+    caption += not_drawn(problems)
     return [(rel, "Stack: final positions and lateral drift", caption)]
 
 
