@@ -4,6 +4,8 @@
 #include <limits>
 
 #include "demcheck/bullet/bullet.h"
+#include "demcheck/solver/material.h"
+#include "demcheck/solver/normal.h"
 
 namespace demcheck::bullet {
 
@@ -23,30 +25,22 @@ double lever_radius(const BodySpec& b) {
   return kInfinity;
 }
 
-// SPEC 1: E* = ((1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j)^-1.
-double effective_young(const Material& a, const Material& b) {
-  return 1.0 / ((1.0 - a.poisson * a.poisson) / a.young + (1.0 - b.poisson * b.poisson) / b.young);
-}
-
 }  // namespace
 
 double static_overlap_on_plate(const Case& c, int body, int plate) {
   const BodySpec& sphere = c.bodies[static_cast<std::size_t>(body)];
-  const double young = effective_young(c.materials.at(sphere.material),
-                                       c.materials.at(c.bodies[static_cast<std::size_t>(plate)].material));
+  const Material& ms = c.materials.at(sphere.material);
+  const Material& mp = c.materials.at(c.bodies[static_cast<std::size_t>(plate)].material);
+  const double young = solver::effective_young(ms, mp);  // SPEC 1
   const double radius = sphere.radius;  // R = r_i against a plate (SPEC 1)
   const double mass = sphere.mass;      // M = m_i against a plate
+  const double restitution = solver::mix(ms, mp).restitution;
   const double load = mass * c.gravity.norm();
-  if (c.model == NormalModel::hooke) {
-    // SPEC 2: k_n = 16/15 E* sqrt(R) (15 M v_c^2 / (16 E* sqrt(R)))^(1/5), d = F / k_n.
-    const double base = young * std::sqrt(radius);
-    const double v_c = c.characteristic_velocity;
-    const double k_n = 16.0 / 15.0 * base * std::pow(15.0 * mass * v_c * v_c / (16.0 * base), 0.2);
-    return load / k_n;
-  }
-  // SPEC 2: Hertz and Flores share k_n = 4/3 E* sqrt(R); static F = k_n d^(3/2).
-  const double k_n = 4.0 / 3.0 * young * std::sqrt(radius);
-  return std::pow(load / k_n, 2.0 / 3.0);
+  // SPEC 2, the solver's stiffnesses (normal.h). Hooke: d = F / k_n.
+  if (c.model == NormalModel::hooke)
+    return load / solver::hooke_normal(young, radius, mass, restitution, c.characteristic_velocity).stiffness;
+  // Hertz and Flores share k_n = 4/3 E* sqrt(R); static F = k_n d^(3/2).
+  return std::pow(load / solver::hertz_normal(young, radius, mass, restitution).stiffness, 2.0 / 3.0);
 }
 
 PairCoefficients pair_coefficients(const Case& c, int a, int b) {
@@ -56,18 +50,19 @@ PairCoefficients pair_coefficients(const Case& c, int a, int b) {
   const Material& mb = c.materials.at(body_b.material);
   PairCoefficients p;
   // SPEC 1: a pair's friction, restitution (and rolling, spinning coefficients) are the minimum of
-  // the two materials' values (Chrono's rule).
-  p.restitution = std::min(ma.restitution, mb.restitution);
-  p.friction = std::min(ma.friction, mb.friction);
+  // the two materials' values (Chrono's rule, solver::mix).
+  const solver::PairCoefficients mixed = solver::mix(ma, mb);
+  p.restitution = mixed.restitution;
+  p.friction = mixed.friction;
   // SPEC 5: |M_r| = mu_r r_i |F_n|; Bullet applies one torque to both bodies, so the lever is the
   // smaller radius (r_i for a plate contact and for equal spheres).
-  const double rolling = std::min(ma.rolling_friction, mb.rolling_friction);
+  const double rolling = mixed.rolling_friction;
   const double lever = std::min(lever_radius(body_a), lever_radius(body_b));
   p.rolling_length = rolling > 0.0 ? rolling * lever : 0.0;
   // SPEC 5: |M_t| = mu_t r_c |F_n|. A rigid contact has no contact radius; against a plate, r_c is
   // taken at the normal model's static overlap (the one the closed form of test 7 uses), so
   // Bullet's torque matches mu_t r_c m g. Other pairs are refused (unavailable_reason).
-  const double spinning = std::min(ma.spinning_friction, mb.spinning_friction);
+  const double spinning = mixed.spinning_friction;
   if (spinning > 0.0 && (is_plate(body_a) || is_plate(body_b))) {
     const int body = is_plate(body_a) ? b : a;
     const int plate = is_plate(body_a) ? a : b;
