@@ -78,9 +78,15 @@ Frame record(const solver::ParticleSystem& system, double launch_time) {
   return f;
 }
 
-// Settling, the launch, then the recorded run: the same loop for both paths.
+// The time-step check (SPEC 6), settling, the launch, then the recorded run: the same for both paths.
 template <class Path>
 void run_steps(Path& system, const Case& c, RunOutput& out) {
+  const double contact_time = system.shortest_contact_time();
+  if (c.dt > contact_time / kStepsPerContactTime) {
+    out.warnings.push_back(fmt::format(
+        "{}: run.dt = {:g} s is larger than t_c/15 = {:g} s of the stiffest contact (SPEC 6)",
+        c.source_file, c.dt, contact_time / kStepsPerContactTime));
+  }
   const bool settle = c.settle_time > 0.0;
   const long settle_steps = std::lround(c.settle_time / c.dt);
   for (long n = 0; n < settle_steps; ++n) system.step();
@@ -116,14 +122,8 @@ RunOutput run_solver(const Case& c, SolverPath path, int threads) {
     out.trajectory.body_names.push_back(spec.name);
   }
   try {
-    solver::System system(bodies, to_solver_settings(c));
-    const double contact_time = system.shortest_contact_time();
-    if (c.dt > contact_time / kStepsPerContactTime) {
-      out.warnings.push_back(fmt::format(
-          "{}: run.dt = {:g} s is larger than t_c/15 = {:g} s of the stiffest contact (SPEC 6)",
-          c.source_file, c.dt, contact_time / kStepsPerContactTime));
-    }
     if (path == SolverPath::two_body) {
+      solver::System system(std::move(bodies), to_solver_settings(c));
       run_steps(system, c, out);
     } else {
       solver::ParticleSystem many(std::move(bodies), to_solver_settings(c), {threads, 0.0});

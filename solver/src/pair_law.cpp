@@ -19,7 +19,22 @@ double contact_radius_of(const Body& b) {
   return kInfinity;
 }
 
+constexpr double kHertzContactTimeCoefficient = 2.87;  // t_c = 2.87 (M^2/(R E*^2 v))^(1/5)
+constexpr double kPi = 3.14159265358979323846;
+
 }  // namespace
+
+double contact_time(const PairLaw& pair, NormalModel model) {
+  const PairProperties& p = pair.properties;
+  if (model == NormalModel::hooke) {
+    const double k = pair.law.normal.stiffness;
+    const double xi = pair.law.normal.damping / std::sqrt(4.0 * p.mass_eff * k);
+    return xi < 1.0 ? kPi * std::sqrt(p.mass_eff / (k * (1.0 - xi * xi))) : kInfinity;
+  }
+  return kHertzContactTimeCoefficient *
+         std::pow(p.mass_eff * p.mass_eff / (p.radius_eff * p.young_eff * p.young_eff * p.characteristic_velocity),
+                  0.2);
+}
 
 PairLaw make_pair_law(const Body& i, const Body& j, const Settings& settings) {
   PairLaw pair;

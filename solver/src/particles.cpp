@@ -75,6 +75,28 @@ ParticleSystem::ParticleSystem(std::vector<Body> bodies, Settings settings, Part
   rebuild();
 }
 
+double ParticleSystem::shortest_contact_time() const {
+  // one body per class, and how many the class has (two bodies of one class can touch each other)
+  std::vector<int> representative, members;
+  for (std::size_t k = 0; k < specs_.size(); ++k) {
+    const std::size_t c = static_cast<std::size_t>(class_of_[k]);
+    if (c >= representative.size()) {
+      representative.resize(c + 1, -1);
+      members.resize(c + 1, 0);
+    }
+    if (representative[c] < 0) representative[c] = static_cast<int>(k);
+    ++members[c];
+  }
+  double shortest = kInfinity;
+  for (std::size_t a = 0; a < representative.size(); ++a)
+    for (std::size_t b = 0; b < representative.size(); ++b) {
+      if (a == b && members[a] < 2) continue;
+      const PairLaw pair = make_pair_law(specs_[representative[a]], specs_[representative[b]], settings_);
+      if (pair.can_touch) shortest = std::min(shortest, contact_time(pair, settings_.model));
+    }
+  return shortest;
+}
+
 bool ParticleSystem::needs_rebuild() const {
   const double largest = detail::parallel_max(static_cast<long>(specs_.size()), threads_, [&](long k) {
     return (position_[k] - built_at_[k]).squaredNorm();

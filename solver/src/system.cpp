@@ -12,8 +12,6 @@ namespace demcheck::solver {
 namespace {
 
 constexpr int kBoxCorners = 8;
-constexpr double kHertzContactTimeCoefficient = 2.87;  // t_c = 2.87 (M^2/(R E*^2 v))^(1/5)
-constexpr double kPi = 3.14159265358979323846;
 
 BodyKinematics kinematics(const Body& b) { return {b.position, b.velocity, b.angular_velocity}; }
 
@@ -175,22 +173,8 @@ void System::integrate() {
 
 double System::shortest_contact_time() const {
   double shortest = kInfinity;
-  for (const PairLaw& pair : pair_laws_) {
-    if (!pair.can_touch) continue;
-    const PairProperties& p = pair.properties;
-    double contact_time;
-    if (settings_.model == NormalModel::hooke) {
-      const double k = pair.law.normal.stiffness;
-      const double xi = pair.law.normal.damping / std::sqrt(4.0 * p.mass_eff * k);
-      contact_time = xi < 1.0 ? kPi * std::sqrt(p.mass_eff / (k * (1.0 - xi * xi))) : kInfinity;
-    } else {
-      contact_time = kHertzContactTimeCoefficient *
-                     std::pow(p.mass_eff * p.mass_eff /
-                                  (p.radius_eff * p.young_eff * p.young_eff * p.characteristic_velocity),
-                              0.2);
-    }
-    shortest = std::min(shortest, contact_time);
-  }
+  for (const PairLaw& pair : pair_laws_)
+    if (pair.can_touch) shortest = std::min(shortest, contact_time(pair, settings_.model));
   return shortest;
 }
 

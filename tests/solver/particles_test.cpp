@@ -131,6 +131,19 @@ TEST(ParticleSystem, HistorySurvivesRebuilds) {
   EXPECT_GT(many.rebuilds(), 100);
 }
 
+// The dt check (SPEC 6) sees the same stiffest contact on both paths, here with spheres of two sizes
+// and a floor: System over every body pair, ParticleSystem over pairs of body classes.
+TEST(ParticleSystem, ShortestContactTimeIsSystems) {
+  std::vector<Body> bodies{plate(Vec3::Zero(), Vec3::UnitZ(), glass())};
+  for (int k = 0; k < 6; ++k) bodies.push_back(sphere(Vec3(3e-3 * k, 0, 1e-3), k % 2 ? 0.4e-3 : 0.6e-3, glass()));
+  bodies.push_back(sphere(Vec3(0, 5e-3, 1e-3), 0.3e-3, glass()));  // a class of one: no pair with itself
+  for (NormalModel model : {NormalModel::hooke, NormalModel::hertz}) {
+    Settings s = hertz_settings();
+    s.model = model;
+    EXPECT_EQ(ParticleSystem(bodies, s).shortest_contact_time(), System(bodies, s).shortest_contact_time());
+  }
+}
+
 TEST(ParticleSystem, OneAndTwoThreadsGiveTheSameBits) {
   const std::vector<Body> bodies = random_cloud(1500, 11, true);
   ParticleSystem one(bodies, hertz_settings(), {1, 0.0});
@@ -191,6 +204,7 @@ TEST(ParticleSystem, TwoBodyCasesGiveTheTwoBodyPathsNumbers) {
       const RunOutput many = run_solver(c, SolverPath::many_body);
       ASSERT_EQ(two.status, "ok");
       ASSERT_EQ(many.status, "ok") << many.log;
+      EXPECT_EQ(many.warnings, two.warnings);
       expect_same(two.trajectory, many.trajectory, std::string(file) + " " + c.label + " " + to_string(c.model));
       ++compared;
     }

@@ -57,6 +57,9 @@ class ParticleSystem {
   // Translational plus rotational energy of the free bodies [J], summed in a fixed order.
   double kinetic_energy() const;
   long rebuilds() const { return rebuilds_; }
+  // The shortest contact duration of any two bodies that can touch (System's, per pair of body
+  // classes: no n x n table).
+  double shortest_contact_time() const;
   std::size_t candidates() const { return slots_.size(); }
   double skin() const { return skin_; }
 
