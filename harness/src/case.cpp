@@ -10,7 +10,7 @@ namespace demcheck {
 namespace {
 
 // One table, so that to_string and parse_test_kind cannot disagree.
-constexpr std::array<std::pair<TestKind, const char*>, 7> kTestKindNames{{
+constexpr std::array<std::pair<TestKind, const char*>, 8> kTestKindNames{{
     {TestKind::stack, "stack"},
     {TestKind::cohesion, "cohesion"},
     {TestKind::normal_impact, "normal_impact"},
@@ -18,6 +18,7 @@ constexpr std::array<std::pair<TestKind, const char*>, 7> kTestKindNames{{
     {TestKind::sliding, "sliding"},
     {TestKind::rolling, "rolling"},
     {TestKind::spinning, "spinning"},
+    {TestKind::settling, "settling"},
 }};
 
 }  // namespace

@@ -163,7 +163,9 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
     solver.description = "demcheck's own solver";
     solver.results.resize(s.cases.size());
     for (std::size_t k = 0; k < s.cases.size(); ++k) {
-      const double cost = case_steps(s.cases[k]) * kSolverCaseStepSeconds;
+      // a step costs per body: a bed of 255 bodies is not a two-body step
+      const double bodies = static_cast<double>(s.cases[k].bodies.size());
+      const double cost = case_steps(s.cases[k]) * kSolverCaseStepSeconds * std::max(1.0, bodies / 2.0);
       costs.push_back(cost);
       if (options.progress) options.progress->expect("solver", 1, cost);
       jobs.push_back([&, si, k, cost] {

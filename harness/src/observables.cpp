@@ -223,6 +223,7 @@ Observables extract_observables(const Case& c, const Trajectory& t) {
     case TestKind::spinning: spinning(c, t, o); break;
     case TestKind::stack: stack(c, t, o); break;
     case TestKind::cohesion: cohesion(c, t, o); break;
+    case TestKind::settling: obs::settling(c, t, o); break;
   }
   return o;
 }

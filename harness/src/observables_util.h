@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "demcheck/harness/case.h"
+#include "demcheck/harness/observables.h"
 #include "demcheck/harness/trajectory.h"
 
 namespace demcheck::obs {
@@ -118,5 +119,8 @@ Spread torque_spread(const Trajectory& t, int a, int b, double from, double to, 
   s.relative = s.mean != 0.0 ? (hi - lo) / s.mean : kNaN;
   return s;
 }
+
+// observables_settling.cpp: the metrics of a settling bed (see there).
+void settling(const Case& c, const Trajectory& t, Observables& o);
 
 }  // namespace demcheck::obs

@@ -17,8 +17,8 @@ namespace {
 
 using namespace scenario_detail;
 
-constexpr std::array<std::string_view, 11> kTopLevelKeys{
-    "test",  "run",        "gravity",          "materials",            "bodies", "observe",
+constexpr std::array<std::string_view, 13> kTopLevelKeys{
+    "test",  "run",        "gravity",          "materials",            "bodies", "cloud", "stop", "observe",
     "sweep", "tolerances", "cross_tolerances", "expected_divergences", "notes"};
 
 toml::table parse_toml(std::string_view text, const Reader& reader) {
@@ -29,7 +29,8 @@ toml::table parse_toml(std::string_view text, const Reader& reader) {
   }
 }
 
-// Everything of one case but its model and label: [run], [gravity], [materials], [bodies], [observe].
+// Everything of one case but its model and label: [run], [gravity], [materials], [bodies], [cloud],
+// [stop], [observe].
 Case read_case(const Section& root, const TestSection& test, std::vector<NormalModel>& models) {
   Case c;
   c.source_file = root.reader().file();
@@ -39,6 +40,8 @@ Case read_case(const Section& root, const TestSection& test, std::vector<NormalM
   read_gravity(root, c);
   c.materials = read_materials(root);
   c.bodies = read_bodies(root, c.materials);
+  read_cloud(root, c);
+  read_stop(root, c);
   read_observe(root, c);
   return c;
 }

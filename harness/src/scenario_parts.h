@@ -39,6 +39,13 @@ std::map<std::string, Material> read_materials(const Section& root);
 // In file order; every body's material must be one of `materials`.
 std::vector<BodySpec> read_bodies(const Section& root, const std::map<std::string, Material>& materials);
 
+// ---- scenario_cloud.cpp: [cloud], [stop] ----
+
+// Places the cloud (solver/insertion.h) and appends its spheres to c.bodies; needs c.materials.
+void read_cloud(const Section& root, Case& c);
+// [stop]; required for a settling test. Needs c.duration.
+void read_stop(const Section& root, Case& c);
+
 // ---- scenario_sweep.cpp: [sweep] ----
 
 // One step of a sweep target path: a key of a table or an index into an array.

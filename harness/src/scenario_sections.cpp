@@ -25,9 +25,9 @@ constexpr std::array<Keyword<CoulombReset>, 2> kCoulombResets{{
     {"spring_and_dashpot", CoulombReset::spring_and_dashpot},
 }};
 
-constexpr std::array<TestKind, 7> kTestKinds{
+constexpr std::array<TestKind, 8> kTestKinds{
     TestKind::stack,   TestKind::cohesion, TestKind::normal_impact, TestKind::oblique_impact,
-    TestKind::sliding, TestKind::rolling,  TestKind::spinning,
+    TestKind::sliding, TestKind::rolling,  TestKind::spinning,      TestKind::settling,
 };
 
 constexpr std::array<std::string_view, 4> kTestKeys{"name", "kind", "description", "case"};

@@ -1,6 +1,7 @@
 // The adapter from the scenario value to the solver library, and from its state to a Trajectory.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "demcheck/harness/runner.h"
@@ -97,16 +98,33 @@ void run_steps(Path& system, const Case& c, RunOutput& out) {
   // Steps are counted, not accumulated in time, so every code sees the same number of steps.
   const long steps = std::lround(c.duration / c.dt);
   out.trajectory.frames.reserve(static_cast<std::size_t>(steps / c.record_every + 2));
-  for (long n = 0; n <= steps; ++n) {
+  // [stop]: checked on the state the forces were evaluated on. The settled state is recorded, the run
+  // goes on for hold_time and records its last state.
+  auto settled_at = [&](long n) {
+    return c.stop.enabled && n % c.stop.check_every == 0 && system.time() - launch_time >= c.stop.min_time &&
+           system.kinetic_energy() < c.stop.kinetic_energy;
+  };
+  long end = steps;
+  bool settled = false;
+  for (long n = 0; n <= end; ++n) {
     system.compute_forces();
-    if (n % c.record_every == 0 || n == steps) out.trajectory.frames.push_back(record(system, launch_time));
+    const bool now_settled = !settled && settled_at(n);
+    if (now_settled) {
+      settled = true;
+      end = std::min(steps, n + std::lround(c.stop.hold_time / c.dt));
+    }
+    if (n % c.record_every == 0 || n == end || now_settled) out.trajectory.frames.push_back(record(system, launch_time));
+    if (n == end) break;
     system.integrate();
   }
 }
 
 }  // namespace
 
-RunOutput run_solver(const Case& c) { return run_solver(c, SolverPath::two_body); }
+// A settling bed has too many bodies for System's every-pair loop; everything else runs through it.
+RunOutput run_solver(const Case& c) {
+  return run_solver(c, c.kind == TestKind::settling ? SolverPath::many_body : SolverPath::two_body);
+}
 
 RunOutput run_solver(const Case& c, SolverPath path, int threads) {
   RunOutput out;

@@ -1,14 +1,23 @@
 // Loops over independent items on `threads` OpenMP threads, each item writing only its own output.
 // One thread runs a plain loop: an OpenMP region costs a team set-up even when it is one thread
-// (measured: 30x the two-body path's whole step).
+// (measured: 30x the two-body path's whole step). So do loops too short to pay for the threads' wake-up
+// (a 30-bead bed ran 6x slower on 2 threads than on 1). Each item's result does not depend on which
+// thread computes it, so this changes no bit.
 #pragma once
 
 #include <algorithm>
 
 namespace demcheck::solver::detail {
 
+constexpr long kMinItemsPerThread = 256;
+
+inline int threads_for(long count, int threads) {
+  return static_cast<int>(std::clamp(count / kMinItemsPerThread, 1L, static_cast<long>(std::max(1, threads))));
+}
+
 template <class Body>
 void parallel_for(long count, int threads, Body&& body) {
+  threads = threads_for(count, threads);
   if (threads <= 1) {
     for (long k = 0; k < count; ++k) body(k);
     return;
@@ -21,6 +30,7 @@ void parallel_for(long count, int threads, Body&& body) {
 template <class Value>
 double parallel_max(long count, int threads, Value&& value) {
   double largest = 0.0;
+  threads = threads_for(count, threads);
   if (threads <= 1) {
     for (long k = 0; k < count; ++k) largest = std::max(largest, value(k));
     return largest;

@@ -43,6 +43,16 @@ System::System(std::vector<Body> bodies, Settings settings)
       if (a != b) pair_laws_[a * n + b] = make_pair_law(bodies_[a], bodies_[b], settings_);
 }
 
+double System::kinetic_energy() const {
+  double total = 0.0;
+  for (const Body& b : bodies_) {
+    if (!moves_freely(b)) continue;
+    const Vec3 w = b.orientation.conjugate() * b.angular_velocity;
+    total += 0.5 * b.mass * b.velocity.squaredNorm() + 0.5 * w.dot(principal_inertia(b).cwiseProduct(w));
+  }
+  return total;
+}
+
 double System::inverse_inertia_scalar(int body) const {
   const Body& b = bodies_[body];
   if (!moves_freely(b)) return 0.0;

@@ -380,10 +380,10 @@ TEST(ScenarioSweep, IntegerKeysAndArrayElements) {
 TEST(ScenarioTestKind, NamesRoundTrip) {
   const TestKind kinds[] = {TestKind::stack,   TestKind::cohesion, TestKind::normal_impact,
                             TestKind::oblique_impact, TestKind::sliding, TestKind::rolling,
-                            TestKind::spinning};
+                            TestKind::spinning, TestKind::settling};
   const char* names[] = {"stack", "cohesion", "normal_impact", "oblique_impact",
-                         "sliding", "rolling", "spinning"};
-  for (int k = 0; k < 7; ++k) {
+                         "sliding", "rolling", "spinning", "settling"};
+  for (int k = 0; k < 8; ++k) {
     EXPECT_STREQ(to_string(kinds[k]), names[k]);
     EXPECT_EQ(parse_test_kind(names[k]), kinds[k]);
   }
@@ -457,7 +457,7 @@ TEST(ScenarioErrors, UnknownKey) {
        "you mean radius?"},
       {with_appended("[gravityy]\nmagnitude = 1\n"),
        "bad.toml:27: gravityy: unknown key; expected one of test, run, gravity, materials, bodies, "
-       "observe, sweep, tolerances, cross_tolerances, expected_divergences, notes; did you mean gravity?"},
+       "cloud, stop, observe, sweep, tolerances, cross_tolerances, expected_divergences, notes; did you mean gravity?"},
       {edited("dt = 1e-5", "dt = 1e-5\nbanana = 1"),
        "bad.toml:7: run.banana: unknown key; expected one of models, tangential, coulomb_reset, "
        "no_tension, characteristic_velocity, dt, duration, settle_time, record_every"},
@@ -490,7 +490,7 @@ TEST(ScenarioErrors, MissingRequiredKey) {
        "bad.toml:27: tolerances.e_out.why: missing required key; expected a non-empty string"},
       {edited("name = \"normal_impact\"", "name = \"bounce\""),
        "bad.toml:1: test.kind: missing required key; expected one of stack, cohesion, normal_impact, "
-       "oblique_impact, sliding, rolling, spinning (test.name \"bounce\" is not a test kind)"},
+       "oblique_impact, sliding, rolling, spinning, settling (test.name \"bounce\" is not a test kind)"},
   });
 }
 
@@ -603,7 +603,7 @@ TEST(ScenarioErrors, BadEnumString) {
        "bad.toml:28: materials.bead.cohesion.model: expected one of none, constant, dmt, perko, got \"vdw\""},
       {edited("name = \"normal_impact\"", "name = \"normal_impact\"\nkind = \"normal-impact\""),
        "bad.toml:3: test.kind: expected one of stack, cohesion, normal_impact, oblique_impact, sliding, "
-       "rolling, spinning, got \"normal-impact\"; did you mean normal_impact?"},
+       "rolling, spinning, settling, got \"normal-impact\"; did you mean normal_impact?"},
       {with_appended("[tolerances.e_out]\nkind = \"absolute\"\nvalue = 1e-3\nwhy = \"x\"\n"),
        "bad.toml:28: tolerances.e_out.kind: expected one of abs, rel, got \"absolute\""},
   });

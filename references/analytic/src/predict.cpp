@@ -233,6 +233,15 @@ Expectations predict_cohesion(const Case& c) {
            {settled_net_force(hanging.mass, g), "elastic minus cohesion = -m g (SPEC 7 test 2)"}}};
 }
 
+// A settled bed (SPEC 8: the piling bed at rest, below 1e-9 J, before its gate opens). At rest the
+// sum of the forces on the bed is zero, so its container carries its whole weight: the plates' force
+// along up is M g. Walls that hold keep every sphere inside. The settle time, the packing and the
+// coordination number have no closed form (they are compared between codes, not asserted here).
+Expectations predict_settling(const Case&) {
+  return {{"container_load_ratio", {1.0, "at rest the container carries the weight M g (Newton's first law; SPEC 8)"}},
+          {"escaped", {0.0, "the container's plates keep every sphere inside"}}};
+}
+
 }  // namespace
 
 std::map<std::string, Expectation> predict(const Case& c) {
@@ -244,6 +253,7 @@ std::map<std::string, Expectation> predict(const Case& c) {
     case TestKind::spinning: return predict_spinning(c);
     case TestKind::stack: return predict_stack(c);
     case TestKind::cohesion: return predict_cohesion(c);
+    case TestKind::settling: return predict_settling(c);
   }
   return {};
 }

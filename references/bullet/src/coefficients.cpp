@@ -76,6 +76,9 @@ PairCoefficients pair_coefficients(const Case& c, int a, int b) {
 }
 
 std::string unavailable_reason(const Case& c) {
+  if (c.kind == TestKind::settling)
+    return "a settling bed is not mapped to Bullet: the adapter steps its rigid world at the DEM time step, and "
+           "its 0.6 s run of the 255-body bed of harness/scenarios/8_settling.toml had not ended after 11 minutes (the solver settles it in 4 s)";
   for (const auto& [name, m] : c.materials)
     if (m.cohesion.model != CohesionModel::none)
       return "Bullet has no cohesion (material '" + name + "' has a cohesion law): a rigid contact cannot attract";

@@ -58,6 +58,7 @@ std::string label_without_case(const std::vector<const Case*>& cases, const Reco
     case TestKind::rolling: return "v0=1";
     case TestKind::spinning: return "w0=1";
     case TestKind::stack: return "5 spheres";
+    case TestKind::settling: return "";  // no recorded file (test_of_id has no id for it)
   }
   return "";
 }

@@ -145,7 +145,8 @@ std::vector<std::string> required_columns(TestKind kind) {
   std::vector<std::string> common = {"backend", "model", "mode", "e_in"};
   std::vector<std::string> own;
   switch (kind) {
-    case TestKind::stack: break;
+    case TestKind::stack:
+    case TestKind::settling: break;
     case TestKind::cohesion: own = {"adhesion_N", "pull_N", "final_overlap_m", "result"}; break;
     case TestKind::normal_impact: own = {"e_out", "t_contact_s", "max_overlap_m", "contacts_at_end"}; break;
     case TestKind::oblique_impact: own = {"phi_deg", "e_t", "omega_out", "e_n"}; break;
@@ -164,7 +165,8 @@ std::vector<std::string> required_columns(TestKind kind) {
 RecordedMetrics map_metrics(const CsvTable& table, const CsvRow& row, const RecordedRun& run) {
   RecordedMetrics m;
   switch (run.kind) {
-    case TestKind::stack: break;  // no recorded file: nothing to map
+    case TestKind::stack:
+    case TestKind::settling: break;  // no recorded file: nothing to map
     case TestKind::cohesion: cohesion(table, row, run, m); break;
     case TestKind::normal_impact: normal_impact(table, row, run, m); break;
     case TestKind::oblique_impact: oblique_impact(table, row, run, m); break;

@@ -72,7 +72,8 @@ RecordedRun read_run(const CsvTable& table, const CsvRow& row, TestKind kind) {
   s.clips_tension = run.backend == "seq";
   std::string qualifier = file_qualifier(table, kind);
   switch (kind) {
-    case TestKind::stack: break;
+    case TestKind::stack:
+    case TestKind::settling: break;
     case TestKind::cohesion:
       s.cohesion_force = number(table, row, "adhesion_N");
       s.gravity = number(table, row, "pull_N") / s.mass;  // the pull on the 1 kg sphere as our g

@@ -3,6 +3,7 @@
 // a Case; nothing downstream re-reads the TOML file.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -12,8 +13,9 @@
 
 namespace demcheck {
 
-// The seven two-body tests of SPEC section 7. `kind` selects the observables and closed forms.
-enum class TestKind { stack, cohesion, normal_impact, oblique_impact, sliding, rolling, spinning };
+// The seven two-body tests of SPEC section 7, and a many-body bed settling in a container (SPEC 8:
+// the piling test's bed before its gate opens). `kind` selects the observables and closed forms.
+enum class TestKind { stack, cohesion, normal_impact, oblique_impact, sliding, rolling, spinning, settling };
 
 const char* to_string(TestKind k);
 
@@ -52,6 +54,34 @@ struct ObserveParams {
   double saturation_tolerance = 1e-3;  // relative: omega' within this of its plateau is saturated
 };
 
+// [stop]: the bodies count as settled at the first check (every check_every steps, from min_time on)
+// at which the kinetic energy of the free bodies, sum 1/2 m v^2 + 1/2 I w^2, is below
+// `kinetic_energy` (the paper's piling bed settles to 1e-9 J; SPEC 8); the run goes on for hold_time
+// (the window the settled bed's mean load is measured over) and ends. run.duration is then the
+// longest the run may take.
+struct StopWhenSettled {
+  bool enabled = false;
+  double kinetic_energy = 1e-9;    // [J]
+  double min_time = 0.0;           // [s] after the launch: not before the bed has fallen
+  int check_every = 100;           // [steps]
+  double hold_time = 0.0;          // [s] run on after settling
+};
+
+// [cloud]: a seeded random cloud of non-overlapping spheres (solver/insertion.h), expanded into
+// Case::bodies after the [bodies.*] ones as NAME_0, NAME_1, ... Kept for the report.
+struct CloudParams {
+  std::string name;                // body name prefix; empty = no cloud
+  long count = 0;
+  std::string material;
+  double density = 0.0;            // [kg/m^3]: mass = density 4/3 pi r^3
+  double mean_radius = 0.0;        // [m]
+  double radius_std = 0.0;         // [m] of the normal distribution...
+  double radius_cutoff = 0.0;      // [m] ...cut at mean +- cutoff
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // [m] the region the spheres lie in
+  std::uint64_t seed = 1;
+  std::size_t first_body = 0;      // index of NAME_0 in Case::bodies
+};
+
 struct Case {
   std::string source_file;         // scenario file it came from
   std::string test;                // results.json "test", e.g. "normal_impact"
@@ -76,6 +106,8 @@ struct Case {
 
   std::map<std::string, Material> materials;
   std::vector<BodySpec> bodies;
+  CloudParams cloud;
+  StopWhenSettled stop;
   ObserveParams observe;
 };
 

@@ -25,6 +25,8 @@ struct Observables {
 //  spinning       spin_stop_time, spin_torque_mean, spin_torque_spread, static_overlap
 //  stack          lateral_drift_max, spin_max, max_speed_end, overlap_<lower>_<upper>
 //  cohesion       held (1/0), settled_elastic_force, settled_net_force, min_overlap
+//  settling       settle_time, kinetic_energy_end, container_load_ratio, bed_height, packing_fraction,
+//                 coordination_number, escaped
 Observables extract_observables(const Case& c, const Trajectory& t);
 
 // Metrics over one model's sweep (the cases of one model, in any order, with their observables):

@@ -18,7 +18,8 @@ struct RunOutput {
   double wall_seconds = 0.0;          // this case's share of its process's wall time
 };
 
-// Runs the case through demcheck's own solver (solver/).
+// Runs the case through demcheck's own solver (solver/): a settling test through the many-body
+// path, every other test through the two-body path.
 RunOutput run_solver(const Case& c);
 
 // The solver's two paths: System (two to a few bodies, every pair tested every step) and

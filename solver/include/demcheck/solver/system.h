@@ -68,6 +68,8 @@ class System {
   const std::vector<BodyLoad>& loads() const { return loads_; }
   const std::vector<ContactRecord>& contacts() const { return contacts_; }
   const PairLaw& pair_law(int i, int j) const { return pair_laws_[pair_index(i, j)]; }
+  // Sum over free bodies of 1/2 m v^2 + 1/2 w . (I w), I the principal inertia (body frame for a box).
+  double kinetic_energy() const;
 
   // The shortest contact duration of any body pair (SPEC 6): Hooke t_c = pi sqrt(M/(k_n(1 - xi^2))),
   // Hertz and Flores the elastic Hertz time 2.87 (M^2/(R E*^2 v_c))^(1/5) at v_c.
