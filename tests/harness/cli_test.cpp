@@ -208,7 +208,9 @@ TEST(Cli, BenchWritesTheFiguresAndChecksThePhysics) {
       EXPECT_NEAR(f["contacts"][0].get<double>(), 5.25, 1e-12);  // 8 x 8 x 8 lattice: 3 x 7 x 64 x 2 / 512
     }
   }
-  if (have_lammps) EXPECT_NE(r.output.find("same physics?"), std::string::npos);
+  if (have_lammps) {
+    EXPECT_NE(r.output.find("same physics?"), std::string::npos);
+  }
 }
 
 }  // namespace
