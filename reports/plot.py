@@ -712,6 +712,67 @@ def plot_stack(plt, ctx):
     return [(rel, "Stack: final positions and lateral drift", caption)]
 
 
+def plot_settling(plt, ctx):
+    """A settling bed: the beads' mean and largest speed against time (the settle time of the rows
+    marked), and a side view of the bead centres at the last kept frame."""
+    import numpy as np
+
+    trajectories = ctx.trajectories_of("settling")
+    settle = measured(ctx.index.of("settling", "settle_time"))
+    fig, axes = figure(plt, 1, 2, 11.0, 4.6)
+    ax_v, ax_bed = axes[0][0], axes[0][1]
+    problems, labels, models = [], [], []
+    for traj in trajectories:
+        try:
+            bodies = traj.bodies()
+            beads = spheres_of(traj)
+        except Missing as e:
+            problems.append("%s %s: %s" % (traj.model, traj.label, e))
+            continue
+        if not beads:
+            problems.append("%s %s: no moving body" % (traj.model, traj.label))
+            continue
+        frames = min(len(bodies[b]["t"]) for b in beads)
+        times = bodies[beads[0]]["t"][:frames]
+        speeds = np.array([np.linalg.norm(vectors(bodies[b], ("vx", "vy", "vz"))[:frames], axis=1) for b in beads])
+        colour = ctx.styles.colour(traj.label)
+        style = ctx.styles.linestyle(traj.model)
+        ax_v.semilogy(times, np.maximum(speeds.max(axis=0), 1e-12), color=colour, linestyle=style, lw=1.3)
+        ax_v.semilogy(times, np.maximum(speeds.mean(axis=0), 1e-12), color=colour, linestyle=style, lw=0.8,
+                      alpha=0.6)
+        t_settle = settle.get((traj.case, traj.model, traj.label))
+        if t_settle is not None:
+            ax_v.axvline(t_settle, color=colour, lw=0.8, linestyle=":")
+        last = np.array([[bodies[b]["x"][frames - 1], bodies[b]["z"][frames - 1]] for b in beads])
+        ax_bed.plot(last[:, 0], last[:, 1], linestyle="none", marker=ctx.styles.marker(traj.model), color=colour,
+                    markersize=4, alpha=0.7)
+        if traj.label not in labels:
+            labels.append(traj.label)
+        if traj.model not in models:
+            models.append(traj.model)
+    if not labels:
+        plt.close(fig)
+        raise Missing("; ".join(problems) or "no settling trajectory")
+    ax_v.set_xlabel("t (s)")
+    ax_v.set_ylabel("bead speed (m/s)")
+    ax_v.set_title("largest (thick) and mean (thin) bead speed; dotted: settle time", fontsize=9)
+    ax_bed.set_xlabel("x (m)")
+    ax_bed.set_ylabel("z (m)")
+    ax_bed.set_aspect("equal", adjustable="datalim")
+    ax_bed.set_title("bead centres at the last kept frame (side view)", fontsize=9)
+    for ax in (ax_v, ax_bed):
+        ax.grid(alpha=0.3)
+    code_model_legend(fig, ax_v, ctx.styles, labels, models)
+    fig.suptitle("Settling: a poured bed comes to rest", fontsize=11)
+    layout(fig)
+    rel = save(plt, fig, ctx.root, "settling_speed_bed")
+    caption = ("Left: the beads' largest and mean speed against time, log scale; the dotted line is the settle "
+               "time (kinetic energy below [stop].kinetic_energy), after which the run holds for [stop].hold_time. "
+               "Right: the bead centres at the last kept frame, seen along y.")
+    caption += not_drawn(problems)
+    return [(rel, "Settling: speeds and the settled bed", caption)]
+
+
 # ---------------------------------------------------------------------------------------------------
 # Driver
 
@@ -722,6 +783,7 @@ TRAJECTORY_PLOTS = {
     "spinning": lambda plt, ctx: plot_motion(plt, ctx, "spinning"),
     "cohesion": plot_cohesion,
     "stack": plot_stack,
+    "settling": plot_settling,
 }
 
 

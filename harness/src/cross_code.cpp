@@ -101,7 +101,8 @@ bool compares_trajectory(const Case& c) {
 }
 
 bool keeps_trajectory(const Case& c) {
-  return compares_trajectory(c) || c.kind == TestKind::stack || c.kind == TestKind::cohesion;
+  return compares_trajectory(c) || c.kind == TestKind::stack || c.kind == TestKind::cohesion ||
+         c.kind == TestKind::settling;
 }
 
 CodeResults run_reference(const Scenario& s, const ReferenceCode& code, const ReferenceContext& context) {
