@@ -106,7 +106,6 @@ class ParticleSystem {
   std::vector<SlotLoad> slot_loads_;      // slots_[k]'s loads
   std::vector<int> body_start_, body_slots_;  // per body, its slots in key order (slot * 2 + side)
   std::vector<BodyLoad> loads_;
-  std::vector<Vec3> predicted_;  // angular velocity at the step's end under the contact loads alone
   long steps_ = 0, rebuilds_ = 0;
   double time_ = 0.0;
 };
