@@ -171,14 +171,7 @@ BodySpec read_body(const std::string& name, const Section& s,
   b.shape = s.keyword("shape", kShapes);
   refuse_keys(s, kShapeKeys, shape_keys_of(b.shape), fmt::format("a {}", name_of(kShapes, b.shape)));
 
-  b.material = s.string("material");
-  if (materials.count(b.material) == 0) {
-    std::vector<std::string_view> names;
-    for (const auto& [material_name, material] : materials) names.push_back(material_name);
-    s.fail("material", fmt::format("expected the name of a [materials.NAME] table (one of {}), got "
-                                   "\"{}\"{}",
-                                   join(names), b.material, did_you_mean(b.material, names)));
-  }
+  b.material = read_material_name(s, materials);
 
   switch (b.shape) {
     case Shape::sphere:
@@ -200,6 +193,17 @@ BodySpec read_body(const std::string& name, const Section& s,
 }
 
 }  // namespace
+
+std::string read_material_name(const Section& s, const std::map<std::string, Material>& materials) {
+  const std::string name = s.string("material");
+  if (materials.count(name) == 0) {
+    std::vector<std::string_view> names;
+    for (const auto& [material_name, material] : materials) names.push_back(material_name);
+    s.fail("material", fmt::format("expected the name of a [materials.NAME] table (one of {}), got \"{}\"{}",
+                                   join(names), name, did_you_mean(name, names)));
+  }
+  return name;
+}
 
 std::map<std::string, Material> read_materials(const Section& root) {
   const Section all = root.section("materials");

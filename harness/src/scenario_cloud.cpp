@@ -32,13 +32,7 @@ void read_cloud(const Section& root, Case& c) {
   CloudParams& p = c.cloud;
   p.name = cloud->string_or("name", "bead");
   p.count = cloud->integer("count", kCloudCount);
-  p.material = cloud->string("material");
-  if (c.materials.count(p.material) == 0) {
-    std::vector<std::string_view> names;
-    for (const auto& [name, material] : c.materials) names.push_back(name);
-    cloud->fail("material", fmt::format("expected the name of a [materials.NAME] table (one of {}), got \"{}\"{}",
-                                        join(names), p.material, did_you_mean(p.material, names)));
-  }
+  p.material = read_material_name(*cloud, c.materials);
   p.density = cloud->number("density", kPositive);
   p.mean_radius = cloud->number("mean_radius", kPositive);
   p.radius_std = cloud->number_or("radius_std", kNonNegative, 0.0);

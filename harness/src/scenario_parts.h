@@ -36,6 +36,8 @@ std::map<std::string, std::string> read_notes(const Section& root);
 // ---- scenario_bodies.cpp: [materials.*], [bodies.*] ----
 
 std::map<std::string, Material> read_materials(const Section& root);
+// The section's `material` key: the name of one of `materials` (else a message listing them).
+std::string read_material_name(const Section& s, const std::map<std::string, Material>& materials);
 // In file order; every body's material must be one of `materials`.
 std::vector<BodySpec> read_bodies(const Section& root, const std::map<std::string, Material>& materials);
 
