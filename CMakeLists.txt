@@ -29,6 +29,9 @@ target_link_libraries(demcheck_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 # sqrt without the errno branch, so that a repeated sqrt of one overlap is computed once: the
 # values are the same IEEE results (errno is never read).
 target_compile_options(demcheck_solver PUBLIC -fno-math-errno)
+# No fused multiply-add: a*b + c rounds twice wherever it is computed, so the pair pass gives the
+# same bits on every instruction set it dispatches to (lanes.h) and as the two-body path.
+target_compile_options(demcheck_solver PUBLIC -ffp-contract=off)
 
 # Value types shared by the harness and the reference codes (scenario value, trajectory, rows), and
 # the plumbing every code uses: atomic file writes, subprocesses with a timeout.

@@ -15,47 +15,72 @@
 namespace demcheck::solver {
 
 // Per-contact history, apart from the pair's parameters.
-struct ContactState {
-  Vec3 tangential_displacement = Vec3::Zero();  // delta_t
-  double impact_speed = 0.0;                    // v_o, approach speed when the contact began
+template <class T>
+struct ContactStateOf {
+  Vec3Of<T> tangential_displacement = lanes::zero<T>();  // delta_t
+  T impact_speed = T(0.0);                               // v_o, approach speed when the contact began
 };
+using ContactState = ContactStateOf<double>;
 
 // A contact that begins. Flores needs v_o > 0; a contact that starts at rest (tests 2, 5-7) takes
 // v_o = v_c, as Chrono does (SPEC 9). Impacts faster than v_c keep their own speed.
-inline ContactState new_contact_state(const ContactGeometry& g, const Settings& settings) {
-  ContactState state;
-  state.impact_speed = std::max(-g.normal_speed, settings.characteristic_velocity);
+template <class T>
+ContactStateOf<T> new_contact_state(const ContactGeometryOf<T>& g, const Settings& settings) {
+  ContactStateOf<T> state;
+  state.impact_speed = lanes::max(T(-g.normal_speed), T(settings.characteristic_velocity));
   return state;
 }
 
-struct ContactForces {
-  double normal_force = 0.0;             // F_n (elastic + dissipative), without cohesion
-  double cohesion = 0.0;                 // F_c, acting along -n on j
-  TangentialForce tangential;            // F_t on j, the new delta_t, sliding
-  Vec3 normal_force_on_j = Vec3::Zero();  // (F_n - F_c) n
-  Vec3 force_on_j = Vec3::Zero();         // (F_n - F_c) n + F_t
-  Vec3 torque_i = Vec3::Zero();           // arm_i x (-force_on_j)
-  Vec3 torque_j = Vec3::Zero();           // arm_j x force_on_j
+// What the pipeline reads of a PairLaw, lane by lane (built once per pair law).
+template <class T>
+struct ContactCoefficientsOf {
+  NormalParametersOf<T> normal;
+  TangentialParametersOf<T> tangential;
+  T friction = T(0.0);  // mu_s
+  T cohesion = T(0.0);  // F_c (cohesion.h: a constant of the pair)
 };
+using ContactCoefficients = ContactCoefficientsOf<double>;
+
+inline ContactCoefficients contact_coefficients(const PairLaw& pair) {
+  return {pair.law.normal, pair.law.tangential, pair.coefficients.friction,
+          cohesion_force(pair.coefficients.cohesion, pair.properties.radius_eff)};
+}
+
+template <class T>
+struct ContactForcesOf {
+  T normal_force = T(0.0);                            // F_n (elastic + dissipative), without cohesion
+  T cohesion = T(0.0);                                // F_c, acting along -n on j
+  TangentialForceOf<T> tangential;                    // F_t on j, the new delta_t, sliding
+  Vec3Of<T> normal_force_on_j = lanes::zero<T>();     // (F_n - F_c) n
+  Vec3Of<T> force_on_j = lanes::zero<T>();            // (F_n - F_c) n + F_t
+  Vec3Of<T> torque_i = lanes::zero<T>();              // arm_i x (-force_on_j)
+  Vec3Of<T> torque_j = lanes::zero<T>();              // arm_j x force_on_j
+};
+using ContactForces = ContactForcesOf<double>;
 
 // The forces of a touching contact; `state` carries the new tangential displacement out.
-inline ContactForces contact_forces(const PairLaw& pair, const ContactGeometry& g, ContactState& state,
-                                    const Settings& settings) {
-  ContactForces f;
-  const OverlapRoots overlap = overlap_roots(g.overlap);
-  f.normal_force = normal_force(pair.law.normal, overlap, g.normal_speed, state.impact_speed, settings.no_tension)
-                       .total();
-  f.cohesion = cohesion_force(pair.coefficients.cohesion, pair.properties.radius_eff);
+template <class T>
+ContactForcesOf<T> contact_forces(const ContactCoefficientsOf<T>& pair, const ContactGeometryOf<T>& g,
+                                  ContactStateOf<T>& state, const Settings& settings) {
+  ContactForcesOf<T> f;
+  const OverlapRootsOf<T> overlap = overlap_roots(g.overlap);
+  f.normal_force = normal_force(pair.normal, overlap, g.normal_speed, state.impact_speed, settings.no_tension).total();
+  f.cohesion = pair.cohesion;
   // Coulomb limit |F_t| <= mu_s |F_n + F_c| with F_c = -C n (P-eq chono_ftmax).
-  const double coulomb_limit = pair.coefficients.friction * std::abs(f.normal_force - f.cohesion);
-  f.tangential = tangential_force(pair.law.tangential, g, overlap, state.tangential_displacement, coulomb_limit,
+  const T coulomb_limit = pair.friction * lanes::abs(f.normal_force - f.cohesion);
+  f.tangential = tangential_force(pair.tangential, g, overlap, state.tangential_displacement, coulomb_limit,
                                   settings.dt, settings.tangential, settings.coulomb_reset);
   state.tangential_displacement = f.tangential.displacement;
   f.normal_force_on_j = (f.normal_force - f.cohesion) * g.normal;
   f.force_on_j = f.normal_force_on_j + f.tangential.force;
-  f.torque_i = g.arm_i.cross(-f.force_on_j);
-  f.torque_j = g.arm_j.cross(f.force_on_j);
+  f.torque_i = lanes::cross(g.arm_i, Vec3Of<T>(-f.force_on_j));
+  f.torque_j = lanes::cross(g.arm_j, f.force_on_j);
   return f;
+}
+
+inline ContactForces contact_forces(const PairLaw& pair, const ContactGeometry& g, ContactState& state,
+                                    const Settings& settings) {
+  return contact_forces(contact_coefficients(pair), g, state, settings);
 }
 
 }  // namespace demcheck::solver

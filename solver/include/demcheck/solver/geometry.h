@@ -3,37 +3,45 @@
 #pragma once
 
 #include <limits>
+#include <type_traits>
 
+#include "demcheck/solver/lanes.h"
 #include "demcheck/solver/types.h"
 
 namespace demcheck::solver {
 
-struct ContactGeometry {
-  Vec3 normal = Vec3::UnitZ();     // n, unit, from body i to body j
-  double overlap = 0.0;            // delta_n > 0 while in contact [m]
-  Vec3 arm_i = Vec3::Zero();       // from i's centre to the contact point [m]
-  Vec3 arm_j = Vec3::Zero();       // from j's centre to the contact point [m]
-  Vec3 relative_velocity = Vec3::Zero();    // v = (v_j + w_j x arm_j) - (v_i + w_i x arm_i)
-  double normal_speed = 0.0;       // v . n (negative while approaching) [m/s]
-  Vec3 tangential_velocity = Vec3::Zero();  // v_t = v - (v . n) n
-  double radius_i = 0.0;           // r_i (sphere radius; a box corner's curvature radius)
-  double radius_j = 0.0;           // r_j (infinite for a plate)
-  bool j_is_plate = false;
+// T is the lane type (lanes.h): double for one contact, Pack<W> for W contacts of one kind.
+template <class T>
+struct ContactGeometryOf {
+  Vec3Of<T> normal = lanes::unit_z<T>();  // n, unit, from body i to body j
+  T overlap = T(0.0);                     // delta_n > 0 while in contact [m]
+  Vec3Of<T> arm_i = lanes::zero<T>();     // from i's centre to the contact point [m]
+  Vec3Of<T> arm_j = lanes::zero<T>();     // from j's centre to the contact point [m]
+  Vec3Of<T> relative_velocity = lanes::zero<T>();    // v = (v_j + w_j x arm_j) - (v_i + w_i x arm_i)
+  T normal_speed = T(0.0);                // v . n (negative while approaching) [m/s]
+  Vec3Of<T> tangential_velocity = lanes::zero<T>();  // v_t = v - (v . n) n
+  T radius_i = T(0.0);                    // r_i (sphere radius; a box corner's curvature radius)
+  T radius_j = T(0.0);                    // r_j (infinite for a plate)
+  bool j_is_plate = false;                // the same for every lane
 };
+using ContactGeometry = ContactGeometryOf<double>;
 
 // The kinematic state of one body as the geometry needs it.
-struct BodyKinematics {
-  Vec3 position = Vec3::Zero();
-  Vec3 velocity = Vec3::Zero();
-  Vec3 angular_velocity = Vec3::Zero();
+template <class T>
+struct BodyKinematicsOf {
+  Vec3Of<T> position = lanes::zero<T>();
+  Vec3Of<T> velocity = lanes::zero<T>();
+  Vec3Of<T> angular_velocity = lanes::zero<T>();
 };
+using BodyKinematics = BodyKinematicsOf<double>;
 
 // Fills relative velocity and its normal and tangential parts from the arms already set.
-inline void set_relative_velocity(ContactGeometry& g, const BodyKinematics& i, const BodyKinematics& j) {
-  const Vec3 point_velocity_i = i.velocity + i.angular_velocity.cross(g.arm_i);
-  const Vec3 point_velocity_j = j.velocity + j.angular_velocity.cross(g.arm_j);
+template <class T>
+void set_relative_velocity(ContactGeometryOf<T>& g, const BodyKinematicsOf<T>& i, const BodyKinematicsOf<T>& j) {
+  const Vec3Of<T> point_velocity_i = i.velocity + lanes::cross(i.angular_velocity, g.arm_i);
+  const Vec3Of<T> point_velocity_j = j.velocity + lanes::cross(j.angular_velocity, g.arm_j);
   g.relative_velocity = point_velocity_j - point_velocity_i;
-  g.normal_speed = g.relative_velocity.dot(g.normal);
+  g.normal_speed = lanes::dot(g.relative_velocity, g.normal);
   g.tangential_velocity = g.relative_velocity - g.normal_speed * g.normal;
 }
 
@@ -43,12 +51,13 @@ inline void set_relative_velocity(ContactGeometry& g, const BodyKinematics& i, c
 // Note on P-eq chono_u: the paper prints "- r_i (n x w_i)"; the velocity of i's surface point
 // x_i + r_i n is v_i + w_i x (r_i n) = v_i - r_i (n x w_i), so v_j - v_i carries "+ r_i (n x w_i)".
 // We compute point velocities directly, which has the physically right sign.
-inline ContactGeometry sphere_sphere(const BodyKinematics& i, double radius_i, const BodyKinematics& j,
-                                     double radius_j) {
-  ContactGeometry g;
-  const Vec3 centre_to_centre = j.position - i.position;
-  const double distance = centre_to_centre.norm();
-  g.normal = distance > 0.0 ? Vec3(centre_to_centre / distance) : Vec3::UnitZ();
+template <class T>
+ContactGeometryOf<T> sphere_sphere(const BodyKinematicsOf<T>& i, std::type_identity_t<T> radius_i,
+                                   const BodyKinematicsOf<T>& j, std::type_identity_t<T> radius_j) {
+  ContactGeometryOf<T> g;
+  const Vec3Of<T> centre_to_centre = j.position - i.position;
+  const T distance = lanes::norm(centre_to_centre);
+  g.normal = lanes::select(distance > T(0.0), Vec3Of<T>(centre_to_centre / distance), lanes::unit_z<T>());
   g.overlap = radius_i + radius_j - distance;
   g.arm_i = radius_i * g.normal;
   g.arm_j = -radius_j * g.normal;
@@ -64,7 +73,7 @@ inline ContactGeometry sphere_plate(const BodyKinematics& i, double radius_i, co
                                     const Vec3& plate_normal) {
   ContactGeometry g;
   g.normal = -plate_normal;
-  g.overlap = radius_i - (i.position - plate.position).dot(plate_normal);
+  g.overlap = radius_i - lanes::dot(i.position - plate.position, plate_normal);
   g.arm_i = radius_i * g.normal;
   g.arm_j = (i.position + g.arm_i) - plate.position;
   g.radius_i = radius_i;
@@ -81,7 +90,7 @@ inline ContactGeometry corner_plate(const BodyKinematics& box, const Vec3& corne
                                     const BodyKinematics& plate, const Vec3& plate_normal) {
   ContactGeometry g;
   g.normal = -plate_normal;
-  g.overlap = -(corner - plate.position).dot(plate_normal);
+  g.overlap = -lanes::dot(corner - plate.position, plate_normal);
   g.arm_i = corner - box.position;
   g.arm_j = corner - plate.position;
   g.radius_i = corner_radius;

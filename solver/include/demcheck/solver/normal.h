@@ -6,16 +6,23 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
+
+#include "demcheck/solver/lanes.h"
 
 namespace demcheck::solver {
 
-struct NormalParameters {
-  double stiffness = 0.0;          // k_n  [N/m^p]
-  double damping = 0.0;            // g_n  (hooke, hertz) or the Flores factor 8/5 k_n (1-e)/e
+// T is the lane type (lanes.h); the exponents and the Flores flag are the model's, the same in
+// every lane.
+template <class T>
+struct NormalParametersOf {
+  T stiffness = T(0.0);            // k_n  [N/m^p]
+  T damping = T(0.0);              // g_n  (hooke, hertz) or the Flores factor 8/5 k_n (1-e)/e
   double elastic_exponent = 1.0;   // p
   double damping_exponent = 0.0;   // q
   bool damping_divided_by_impact_speed = false;  // Flores: c_n = damping / v_o
 };
+using NormalParameters = NormalParametersOf<double>;
 
 // delta^p for the exponents the models use, by square roots where p allows it (sqrt is exact to
 // the last bit and ~4x cheaper than std::pow; the values agree with std::pow to ~1 ulp); any other
@@ -31,28 +38,32 @@ inline double power(double x, double exponent) {
 
 // The overlap with its square and fourth roots, taken once per contact so that the normal and
 // tangential laws share them (a Hertz contact needs delta^(3/2), delta^(1/4), delta^(1/2), delta^(1/4)).
-struct OverlapRoots {
-  double overlap = 0.0;
-  double root = 0.0;         // sqrt(delta)
-  double fourth_root = 0.0;  // sqrt(sqrt(delta))
+template <class T>
+struct OverlapRootsOf {
+  T overlap = T(0.0);
+  T root = T(0.0);         // sqrt(delta)
+  T fourth_root = T(0.0);  // sqrt(sqrt(delta))
 };
+using OverlapRoots = OverlapRootsOf<double>;
 
-inline OverlapRoots overlap_roots(double overlap) {
-  OverlapRoots r;
+template <class T>
+OverlapRootsOf<T> overlap_roots(T overlap) {
+  OverlapRootsOf<T> r;
   r.overlap = overlap;
-  r.root = std::sqrt(overlap);
-  r.fourth_root = std::sqrt(r.root);
+  r.root = lanes::sqrt(overlap);
+  r.fourth_root = lanes::sqrt(r.root);
   return r;
 }
 
 // delta^p from the roots: the same values as power(delta, p).
-inline double power(const OverlapRoots& r, double exponent) {
-  if (exponent == 0.0) return 1.0;
+template <class T>
+T power(const OverlapRootsOf<T>& r, double exponent) {
+  if (exponent == 0.0) return T(1.0);
   if (exponent == 1.0) return r.overlap;
   if (exponent == 0.5) return r.root;
   if (exponent == 1.5) return r.overlap * r.root;
   if (exponent == 0.25) return r.fourth_root;
-  return std::pow(r.overlap, exponent);
+  return lanes::pow(r.overlap, exponent);
 }
 
 namespace detail {
@@ -114,21 +125,25 @@ inline NormalParameters flores_normal(double young_eff, double radius_eff, doubl
 
 // The normal force on body j along n, split into its elastic and dissipative parts (positive =
 // repulsive). `impact_speed` is v_o = |v . n| when the contact began (used by Flores only).
-struct NormalForce {
-  double elastic = 0.0;
-  double dissipative = 0.0;
-  double total() const { return elastic + dissipative; }
+template <class T>
+struct NormalForceOf {
+  T elastic = T(0.0);
+  T dissipative = T(0.0);
+  T total() const { return elastic + dissipative; }
 };
+using NormalForce = NormalForceOf<double>;
 
-inline NormalForce normal_force(const NormalParameters& p, const OverlapRoots& overlap, double normal_speed,
-                                double impact_speed, bool no_tension) {
-  NormalForce f;
+template <class T>
+NormalForceOf<T> normal_force(const NormalParametersOf<T>& p, const OverlapRootsOf<T>& overlap,
+                              std::type_identity_t<T> normal_speed, std::type_identity_t<T> impact_speed,
+                              bool no_tension) {
+  NormalForceOf<T> f;
   f.elastic = p.stiffness * power(overlap, p.elastic_exponent);
-  double damping = p.damping * power(overlap, p.damping_exponent);
+  T damping = p.damping * power(overlap, p.damping_exponent);
   if (p.damping_divided_by_impact_speed) damping /= impact_speed;
   f.dissipative = -damping * normal_speed;
   // The attractive end of a Hooke or Hertz contact keeps e' = e (SPEC 2); no_tension removes it.
-  if (no_tension && f.total() < 0.0) f.dissipative = -f.elastic;
+  if (no_tension) f.dissipative = lanes::select(f.total() < T(0.0), T(-f.elastic), f.dissipative);
   return f;
 }
 

@@ -3,21 +3,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "demcheck/solver/geometry.h"
 
 namespace demcheck::solver {
 
 // How strongly a torque about an axis changes each body's angular velocity: 1/I (0 if fixed).
-struct InverseInertia {
-  double body_i = 0.0;
-  double body_j = 0.0;
+template <class T>
+struct InverseInertiaOf {
+  T body_i = T(0.0);
+  T body_j = T(0.0);
 };
+using InverseInertia = InverseInertiaOf<double>;
 
-struct TorquePair {
-  Vec3 on_i = Vec3::Zero();
-  Vec3 on_j = Vec3::Zero();
+template <class T>
+struct TorquePairOf {
+  Vec3Of<T> on_i = lanes::zero<T>();
+  Vec3Of<T> on_j = lanes::zero<T>();
 };
+using TorquePair = TorquePairOf<double>;
 
 // v_rot = r_i (w_i x n) - r_j (w_j x n). M_r = mu_r r |F_n| against the relative rolling:
 // on i, -mu_r r_i |F_n| u; on j, +mu_r r_j |F_n| u, with u = n x v_rot / |v_rot| (P-eq chrono_roll).
@@ -30,23 +35,26 @@ struct TorquePair {
 // Near rest the torque therefore acts as static rolling resistance (up to mu_r r |F_n|) instead of
 // switching off below a threshold speed, which would let the stored tangential spring roll the
 // sphere back.
-inline TorquePair rolling_torque(const ContactGeometry& g, const Vec3& predicted_angular_velocity_i,
-                                 const Vec3& predicted_angular_velocity_j, double rolling_friction,
-                                 double normal_force, const InverseInertia& inverse_inertia, double dt) {
-  TorquePair t;
-  if (rolling_friction <= 0.0 || normal_force == 0.0) return t;
-  const double lever_j = g.j_is_plate ? 0.0 : g.radius_j;
-  const Vec3 rolling_velocity = g.radius_i * predicted_angular_velocity_i.cross(g.normal) -
-                                lever_j * predicted_angular_velocity_j.cross(g.normal);
-  const double speed = rolling_velocity.norm();
-  if (speed == 0.0) return t;
-  const double response =
+template <class T>
+TorquePairOf<T> rolling_torque(const ContactGeometryOf<T>& g, const Vec3Of<T>& predicted_angular_velocity_i,
+                               const Vec3Of<T>& predicted_angular_velocity_j, std::type_identity_t<T> rolling_friction,
+                               std::type_identity_t<T> normal_force, const InverseInertiaOf<T>& inverse_inertia,
+                               double dt) {
+  const T lever_j = g.j_is_plate ? T(0.0) : g.radius_j;
+  const Vec3Of<T> rolling_velocity = g.radius_i * lanes::cross(predicted_angular_velocity_i, g.normal) -
+                                     lever_j * lanes::cross(predicted_angular_velocity_j, g.normal);
+  const T speed = lanes::norm(rolling_velocity);
+  const T response =
       g.radius_i * g.radius_i * inverse_inertia.body_i + lever_j * lever_j * inverse_inertia.body_j;
-  double lambda = rolling_friction * std::abs(normal_force);
-  if (response > 0.0) lambda = std::min(lambda, speed / (dt * response));
-  const Vec3 axis = g.normal.cross(rolling_velocity) / speed;
-  t.on_i = -lambda * g.radius_i * axis;
-  t.on_j = lambda * lever_j * axis;
+  const T lambda_limit = rolling_friction * lanes::abs(normal_force);
+  const T lambda = lanes::select(response > T(0.0), lanes::min(lambda_limit, T(speed / (T(dt) * response))),
+                                 lambda_limit);
+  const Vec3Of<T> axis = lanes::cross(g.normal, rolling_velocity) / speed;
+  // no torque without a coefficient, a normal force or a relative rolling
+  const TruthOf<T> acts = (rolling_friction > T(0.0)) & (normal_force != T(0.0)) & (speed != T(0.0));
+  TorquePairOf<T> t;
+  t.on_i = lanes::select(acts, Vec3Of<T>(-lambda * g.radius_i * axis), lanes::zero<T>());
+  t.on_j = lanes::select(acts, Vec3Of<T>(lambda * lever_j * axis), lanes::zero<T>());
   return t;
 }
 

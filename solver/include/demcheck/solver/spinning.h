@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "demcheck/solver/geometry.h"
 #include "demcheck/solver/rolling.h"
@@ -12,14 +13,15 @@ namespace demcheck::solver {
 // Contact radius: two spheres r_c = sqrt(r_i^2 - x_c^2),
 // x_c = (r_i^2 - r_j^2) / (2 (r_i + r_j - d_n)) + (r_i + r_j - d_n) / 2 (P-eq chrono_rc);
 // against a flat plate r_c = sqrt(2 r_i d_n - d_n^2) (SPEC 5; not Chrono's thickness-dependent one).
-inline double contact_radius(const ContactGeometry& g) {
-  const double r_i = g.radius_i;
-  const double d = g.overlap;
-  if (g.j_is_plate) return std::sqrt(std::max(0.0, 2.0 * r_i * d - d * d));
-  const double r_j = g.radius_j;
-  const double distance = r_i + r_j - d;
-  const double x_c = (r_i * r_i - r_j * r_j) / (2.0 * distance) + distance / 2.0;
-  return std::sqrt(std::max(0.0, r_i * r_i - x_c * x_c));
+template <class T>
+T contact_radius(const ContactGeometryOf<T>& g) {
+  const T r_i = g.radius_i;
+  const T d = g.overlap;
+  if (g.j_is_plate) return lanes::sqrt(lanes::max(T(0.0), T(T(2.0) * r_i * d - d * d)));
+  const T r_j = g.radius_j;
+  const T distance = r_i + r_j - d;
+  const T x_c = (r_i * r_i - r_j * r_j) / (T(2.0) * distance) + distance / T(2.0);
+  return lanes::sqrt(lanes::max(T(0.0), T(r_i * r_i - x_c * x_c)));
 }
 
 // M_t = mu_t r_c |F_n| against the relative spin s = (w_j - w_i) . n: on i, +M_t sign(s) n; on j,
@@ -29,19 +31,22 @@ inline double contact_radius(const ContactGeometry& g) {
 // No-reversal guard, as for rolling (rolling.h): the angular velocities are those predicted at the
 // end of the step under every other load; the torques change s by -dt M_t (1/I_i + 1/I_j) sign(s),
 // and a step that would overshoot zero brings the relative spin exactly to rest instead.
-inline TorquePair spinning_torque(const ContactGeometry& g, const Vec3& predicted_angular_velocity_i,
-                                  const Vec3& predicted_angular_velocity_j, double spinning_friction,
-                                  double normal_force, const InverseInertia& inverse_inertia, double dt) {
-  TorquePair t;
-  if (spinning_friction <= 0.0 || normal_force == 0.0) return t;
-  const double relative_spin = (predicted_angular_velocity_j - predicted_angular_velocity_i).dot(g.normal);
-  if (relative_spin == 0.0) return t;
-  const double response = inverse_inertia.body_i + inverse_inertia.body_j;
-  double magnitude = spinning_friction * contact_radius(g) * std::abs(normal_force);
-  if (response > 0.0) magnitude = std::min(magnitude, std::abs(relative_spin) / (dt * response));
-  const Vec3 torque = std::copysign(magnitude, relative_spin) * g.normal;
-  t.on_i = torque;
-  t.on_j = -torque;
+template <class T>
+TorquePairOf<T> spinning_torque(const ContactGeometryOf<T>& g, const Vec3Of<T>& predicted_angular_velocity_i,
+                                const Vec3Of<T>& predicted_angular_velocity_j,
+                                std::type_identity_t<T> spinning_friction, std::type_identity_t<T> normal_force,
+                                const InverseInertiaOf<T>& inverse_inertia, double dt) {
+  const T relative_spin = lanes::dot(Vec3Of<T>(predicted_angular_velocity_j - predicted_angular_velocity_i), g.normal);
+  const T response = inverse_inertia.body_i + inverse_inertia.body_j;
+  const T limit = spinning_friction * contact_radius(g) * lanes::abs(normal_force);
+  const T magnitude = lanes::select(
+      response > T(0.0), lanes::min(limit, T(lanes::abs(relative_spin) / (T(dt) * response))), limit);
+  const Vec3Of<T> torque = lanes::copysign(magnitude, relative_spin) * g.normal;
+  // no torque without a coefficient, a normal force or a relative spin
+  const TruthOf<T> acts = (spinning_friction > T(0.0)) & (normal_force != T(0.0)) & (relative_spin != T(0.0));
+  TorquePairOf<T> t;
+  t.on_i = lanes::select(acts, torque, lanes::zero<T>());
+  t.on_j = lanes::select(acts, Vec3Of<T>(-torque), lanes::zero<T>());
   return t;
 }
 

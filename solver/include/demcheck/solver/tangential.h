@@ -3,18 +3,21 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include "demcheck/solver/geometry.h"
 #include "demcheck/solver/normal.h"
 
 namespace demcheck::solver {
 
-struct TangentialParameters {
-  double stiffness = 0.0;          // k_t
-  double damping = 0.0;            // g_t
-  double stiffness_exponent = 0.0; // s: the spring is k_t delta_n^s
+template <class T>
+struct TangentialParametersOf {
+  T stiffness = T(0.0);            // k_t
+  T damping = T(0.0);              // g_t
+  double stiffness_exponent = 0.0; // s: the spring is k_t delta_n^s (the model's, in every lane)
   double damping_exponent = 0.0;   // q: the dashpot is g_t delta_n^q
 };
+using TangentialParameters = TangentialParametersOf<double>;
 
 // Hooke: k_t = k_n, g_t = g_n, s = q = 0.
 inline TangentialParameters hooke_tangential(const NormalParameters& normal) {
@@ -33,19 +36,25 @@ inline TangentialParameters mindlin_tangential(double shear_eff, double radius_e
   return p;
 }
 
-struct TangentialForce {
-  Vec3 force = Vec3::Zero();         // on body j
-  Vec3 displacement = Vec3::Zero();  // delta_t to store for the next step
-  bool sliding = false;              // the Coulomb limit clipped the trial force
+template <class T>
+struct TangentialForceOf {
+  Vec3Of<T> force = lanes::zero<T>();         // on body j
+  Vec3Of<T> displacement = lanes::zero<T>();  // delta_t to store for the next step
+  TruthOf<T> sliding = false;                 // the Coulomb limit clipped the trial force
 };
+using TangentialForce = TangentialForceOf<double>;
 
 // Carries the stored delta_t into the current tangent plane keeping its length (the contact frame
 // rotated since the last step; SPEC 3 "projected onto the current tangent plane").
+template <class T>
+Vec3Of<T> project_onto_tangent_plane(const Vec3Of<T>& displacement, const Vec3Of<T>& normal) {
+  const Vec3Of<T> projected = displacement - lanes::dot(displacement, normal) * normal;
+  const T projected_length = lanes::norm(projected);
+  const Vec3Of<T> rescaled = projected * (lanes::norm(displacement) / projected_length);
+  return lanes::select(projected_length == T(0.0), lanes::zero<T>(), rescaled);
+}
 inline Vec3 project_onto_tangent_plane(const Vec3& displacement, const Vec3& normal) {
-  const Vec3 projected = displacement - displacement.dot(normal) * normal;
-  const double projected_length = projected.norm();
-  if (projected_length == 0.0) return Vec3::Zero();
-  return projected * (displacement.norm() / projected_length);
+  return project_onto_tangent_plane<double>(displacement, normal);
 }
 
 // One step of the tangential law. multistep: delta_t <- project(delta_t) + v_t dt (the paper);
@@ -54,28 +63,26 @@ inline Vec3 project_onto_tangent_plane(const Vec3& displacement, const Vec3& nor
 // to the limit along F_t' and delta_t reset so that the spring alone (CoulombReset::spring) or
 // spring plus dashpot (spring_and_dashpot) give that force (see types.h).
 // `overlap` holds g.overlap and its roots (normal.h), shared with the normal law.
-inline TangentialForce tangential_force(const TangentialParameters& p, const ContactGeometry& g,
-                                        const OverlapRoots& overlap, const Vec3& stored_displacement,
-                                        double coulomb_limit, double dt, TangentialMode mode,
-                                        CoulombReset reset = CoulombReset::spring) {
-  TangentialForce t;
-  const Vec3 carried = mode == TangentialMode::multistep
-                           ? project_onto_tangent_plane(stored_displacement, g.normal)
-                           : Vec3::Zero();
-  t.displacement = carried + g.tangential_velocity * dt;
-  const double spring = p.stiffness * power(overlap, p.stiffness_exponent);
-  const double dashpot = p.damping * power(overlap, p.damping_exponent);
-  const Vec3 trial = -spring * t.displacement - dashpot * g.tangential_velocity;
-  const double trial_magnitude = trial.norm();
-  if (trial_magnitude > coulomb_limit) {
-    t.force = trial * (coulomb_limit / trial_magnitude);
-    const Vec3 spring_force =
-        reset == CoulombReset::spring ? t.force : Vec3(t.force + dashpot * g.tangential_velocity);
-    if (spring > 0.0) t.displacement = -spring_force / spring;
-    t.sliding = true;
-  } else {
-    t.force = trial;
-  }
+template <class T>
+TangentialForceOf<T> tangential_force(const TangentialParametersOf<T>& p, const ContactGeometryOf<T>& g,
+                                      const OverlapRootsOf<T>& overlap, const Vec3Of<T>& stored_displacement,
+                                      std::type_identity_t<T> coulomb_limit, double dt, TangentialMode mode,
+                                      CoulombReset reset = CoulombReset::spring) {
+  TangentialForceOf<T> t;
+  const Vec3Of<T> carried = mode == TangentialMode::multistep
+                                ? project_onto_tangent_plane<T>(stored_displacement, g.normal)
+                                : lanes::zero<T>();
+  t.displacement = carried + g.tangential_velocity * T(dt);
+  const T spring = p.stiffness * power(overlap, p.stiffness_exponent);
+  const T dashpot = p.damping * power(overlap, p.damping_exponent);
+  const Vec3Of<T> trial = -spring * t.displacement - dashpot * g.tangential_velocity;
+  const T trial_magnitude = lanes::norm(trial);
+  const TruthOf<T> clipped = trial_magnitude > coulomb_limit;
+  t.force = lanes::select(clipped, Vec3Of<T>(trial * (coulomb_limit / trial_magnitude)), trial);
+  const Vec3Of<T> spring_force =
+      reset == CoulombReset::spring ? t.force : Vec3Of<T>(t.force + dashpot * g.tangential_velocity);
+  t.displacement = lanes::select(clipped & (spring > T(0.0)), Vec3Of<T>(-spring_force / spring), t.displacement);
+  t.sliding = clipped;
   return t;
 }
 

@@ -1,0 +1,237 @@
+// The arithmetic the force laws are written in, for one contact (T = double, vectors Vec3) or for W
+// contacts at once (T = Pack<W>, vectors V3<Pack<W>>). Each law is one function template, so the
+// many-body pair pass runs the very functions the two-body tests validate, W lanes wide.
+//
+// Same bits either way: every operation is an IEEE operation done lane by lane in the order written
+// (+ - * / and sqrt are correctly rounded in SSE, AVX and AVX-512 alike; no fused multiply-add:
+// the solver builds with -ffp-contract=off); a branch becomes `select`, which computes both sides and
+// keeps one, so a lane never sees its neighbours. Dot products run x, then y, then z, for Vec3 too
+// (Eigen's own reduction order is its choice, not ours).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
+#include "demcheck/solver/types.h"
+
+namespace demcheck::solver {
+
+template <int W>
+struct Mask;
+
+// The GCC vector types of W doubles and of W 64-bit masks (spelled out per width: GCC does not
+// apply a vector_size that depends on a template parameter inside a class template).
+template <int W>
+struct PackTypes;
+template <>
+struct PackTypes<2> {
+  typedef double raw __attribute__((vector_size(16)));
+  typedef std::int64_t bits __attribute__((vector_size(16)));
+};
+template <>
+struct PackTypes<4> {
+  typedef double raw __attribute__((vector_size(32)));
+  typedef std::int64_t bits __attribute__((vector_size(32)));
+};
+template <>
+struct PackTypes<8> {
+  typedef double raw __attribute__((vector_size(64)));
+  typedef std::int64_t bits __attribute__((vector_size(64)));
+};
+
+// W doubles in one SIMD register (GCC vector extension; W = 2 SSE2, 4 AVX, 8 AVX-512).
+template <int W>
+struct Pack {
+  using raw = typename PackTypes<W>::raw;
+  using bits = typename PackTypes<W>::bits;
+  static constexpr int width = W;
+  raw v;
+
+  Pack() : v{} {}
+  Pack(double s) {  // NOLINT: a constant broadcast to every lane (keeps the sign of -0.0)
+    for (int k = 0; k < W; ++k) v[k] = s;
+  }
+  static Pack from_raw(raw r) {
+    Pack p;
+    p.v = r;
+    return p;
+  }
+  double operator[](int k) const { return v[k]; }
+  void set(int k, double s) { v[k] = s; }
+
+  friend Pack operator+(Pack a, Pack b) { return from_raw(a.v + b.v); }
+  friend Pack operator-(Pack a, Pack b) { return from_raw(a.v - b.v); }
+  friend Pack operator*(Pack a, Pack b) { return from_raw(a.v * b.v); }
+  friend Pack operator/(Pack a, Pack b) { return from_raw(a.v / b.v); }
+  friend Pack operator-(Pack a) { return from_raw(-a.v); }
+  Pack& operator+=(Pack b) { return *this = *this + b; }
+  Pack& operator-=(Pack b) { return *this = *this - b; }
+  Pack& operator*=(Pack b) { return *this = *this * b; }
+  Pack& operator/=(Pack b) { return *this = *this / b; }
+  friend Mask<W> operator<(Pack a, Pack b) { return Mask<W>::from_raw(a.v < b.v); }
+  friend Mask<W> operator>(Pack a, Pack b) { return Mask<W>::from_raw(a.v > b.v); }
+  friend Mask<W> operator<=(Pack a, Pack b) { return Mask<W>::from_raw(a.v <= b.v); }
+  friend Mask<W> operator>=(Pack a, Pack b) { return Mask<W>::from_raw(a.v >= b.v); }
+  friend Mask<W> operator==(Pack a, Pack b) { return Mask<W>::from_raw(a.v == b.v); }
+  friend Mask<W> operator!=(Pack a, Pack b) { return Mask<W>::from_raw(a.v != b.v); }
+};
+
+// One truth value a lane (all bits set or clear), as the comparisons of Pack give it.
+template <int W>
+struct Mask {
+  typename Pack<W>::bits m;
+  static Mask from_raw(typename Pack<W>::bits r) {
+    Mask k;
+    k.m = r;
+    return k;
+  }
+  Mask() : m{} {}
+  Mask(bool b) {  // NOLINT: a uniform truth value
+    for (int k = 0; k < W; ++k) m[k] = b ? -1 : 0;
+  }
+  bool operator[](int k) const { return m[k] != 0; }
+  void set(int k, bool b) { m[k] = b ? -1 : 0; }
+  friend Mask operator&(Mask a, Mask b) { return from_raw(a.m & b.m); }
+  friend Mask operator|(Mask a, Mask b) { return from_raw(a.m | b.m); }
+  friend Mask operator!(Mask a) { return from_raw(~a.m); }
+};
+
+// Three components of one lane type: the vector of W contacts.
+template <class T>
+struct V3 {
+  T x, y, z;
+  friend V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+  friend V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+  friend V3 operator-(const V3& a) { return {-a.x, -a.y, -a.z}; }
+  friend V3 operator*(const T& s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
+  friend V3 operator*(const V3& a, const T& s) { return {a.x * s, a.y * s, a.z * s}; }
+  friend V3 operator/(const V3& a, const T& s) { return {a.x / s, a.y / s, a.z / s}; }
+  V3& operator+=(const V3& b) { return *this = *this + b; }
+  V3& operator-=(const V3& b) { return *this = *this - b; }
+};
+
+namespace lanes {
+
+template <class T>
+struct Of {
+  using Vector = V3<T>;
+  using Truth = Mask<T::width>;
+};
+template <>
+struct Of<double> {
+  using Vector = Vec3;
+  using Truth = bool;
+};
+
+}  // namespace lanes
+
+// The vector and truth types of lane type T.
+template <class T>
+using Vec3Of = typename lanes::Of<T>::Vector;
+template <class T>
+using TruthOf = typename lanes::Of<T>::Truth;
+
+namespace lanes {
+
+// --- one contact ---
+inline double sqrt(double x) { return std::sqrt(x); }
+inline double abs(double x) { return std::abs(x); }
+inline double min(double a, double b) { return b < a ? b : a; }  // std::min
+inline double max(double a, double b) { return a < b ? b : a; }  // std::max
+inline double copysign(double magnitude, double sign) { return std::copysign(magnitude, sign); }
+inline double pow(double x, double exponent) { return std::pow(x, exponent); }
+inline double select(bool c, double a, double b) { return c ? a : b; }
+inline Vec3 select(bool c, const Vec3& a, const Vec3& b) { return c ? a : b; }
+inline double dot(const Vec3& a, const Vec3& b) { return a.x() * b.x() + a.y() * b.y() + a.z() * b.z(); }
+inline Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(), a.x() * b.y() - a.y() * b.x()};
+}
+inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+inline bool any(bool b) { return b; }
+
+// --- W contacts ---
+template <int W>
+Pack<W> sqrt(Pack<W> x) {
+#if defined(__AVX512F__)
+  if constexpr (W == 8) return Pack<W>::from_raw(_mm512_sqrt_pd(x.v));
+#endif
+#if defined(__AVX__)
+  if constexpr (W == 4) return Pack<W>::from_raw(_mm256_sqrt_pd(x.v));
+#endif
+#if defined(__SSE2__)
+  if constexpr (W == 2) return Pack<W>::from_raw(_mm_sqrt_pd(x.v));
+#endif
+  Pack<W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = std::sqrt(x.v[k]);
+  return r;
+}
+template <int W>
+Pack<W> abs(Pack<W> x) {  // clears the sign bit, as std::abs
+  using bits = typename Pack<W>::bits;
+  return Pack<W>::from_raw(reinterpret_cast<typename Pack<W>::raw>(reinterpret_cast<bits>(x.v) & INT64_MAX));
+}
+template <int W>
+Pack<W> copysign(Pack<W> magnitude, Pack<W> sign) {
+  using bits = typename Pack<W>::bits;
+  const bits m = reinterpret_cast<bits>(magnitude.v) & INT64_MAX;
+  const bits s = reinterpret_cast<bits>(sign.v) & INT64_MIN;
+  return Pack<W>::from_raw(reinterpret_cast<typename Pack<W>::raw>(m | s));
+}
+template <int W>
+Pack<W> select(Mask<W> c, Pack<W> a, Pack<W> b) {
+  return Pack<W>::from_raw(c.m ? a.v : b.v);
+}
+template <int W>
+Pack<W> min(Pack<W> a, Pack<W> b) {
+  return select(b < a, b, a);
+}
+template <int W>
+Pack<W> max(Pack<W> a, Pack<W> b) {
+  return select(a < b, b, a);
+}
+template <int W>
+Pack<W> pow(Pack<W> x, double exponent) {  // no vector pow: std::pow lane by lane
+  Pack<W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = std::pow(x.v[k], exponent);
+  return r;
+}
+template <class T>
+V3<T> select(TruthOf<T> c, const V3<T>& a, const V3<T>& b) {
+  return {select(c, a.x, b.x), select(c, a.y, b.y), select(c, a.z, b.z)};
+}
+template <class T>
+T dot(const V3<T>& a, const V3<T>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class T>
+V3<T> cross(const V3<T>& a, const V3<T>& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+template <class T>
+T norm(const V3<T>& a) {
+  return sqrt(dot(a, a));
+}
+template <int W>
+bool any(Mask<W> c) {
+  for (int k = 0; k < W; ++k)
+    if (c.m[k]) return true;
+  return false;
+}
+
+template <class T>
+Vec3Of<T> zero() {
+  if constexpr (std::is_same_v<T, double>) return Vec3::Zero();
+  else return {T(0.0), T(0.0), T(0.0)};
+}
+template <class T>
+Vec3Of<T> unit_z() {
+  if constexpr (std::is_same_v<T, double>) return Vec3::UnitZ();
+  else return {T(0.0), T(0.0), T(1.0)};
+}
+
+}  // namespace lanes
+}  // namespace demcheck::solver
