@@ -32,6 +32,9 @@ target_compile_options(demcheck_solver PUBLIC -fno-math-errno)
 # No fused multiply-add: a*b + c rounds twice wherever it is computed, so the pair pass gives the
 # same bits on every instruction set it dispatches to (lanes.h) and as the two-body path.
 target_compile_options(demcheck_solver PUBLIC -ffp-contract=off)
+# The pair pass once per instruction set, picked at run time (ParticleSystem, available_lanes()).
+set_source_files_properties(solver/src/pair_pass_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+set_source_files_properties(solver/src/pair_pass_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mfma")  # Eigen requires FMA beside AVX-512; no contraction (above)
 
 # Value types shared by the harness and the reference codes (scenario value, trajectory, rows), and
 # the plumbing every code uses: atomic file writes, subprocesses with a timeout.

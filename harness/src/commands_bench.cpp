@@ -51,14 +51,14 @@ double allocated_bytes() {
   return static_cast<double>(m.uordblks + m.hblkhd);
 }
 
-Measured run_solver_bench(const lammps::ManySpheres& deck, int threads) {
+Measured run_solver_bench(const lammps::ManySpheres& deck, int threads, int lanes) {
   Measured m;
   m.code = "solver";
   m.threads = threads;
   m.particles = static_cast<long>(deck.positions.size());
   m.steps = deck.steps;
   const double memory_before = allocated_bytes();
-  solver::ParticleSystem system(bench::solver_bodies(deck), bench::solver_settings(deck), {threads, 0.0});
+  solver::ParticleSystem system(bench::solver_bodies(deck), bench::solver_settings(deck), {threads, 0.0, lanes});
   auto sample = [&](long step) {
     m.thermo_steps.push_back(step);
     m.kinetic_energy.push_back(system.kinetic_energy());
@@ -167,8 +167,9 @@ int bench_command(const BenchOptions& options) {
   std::cout << fmt::format(
       "deck: {} glass beads (d = 1 mm, rho = 2500, E = 70 MPa, nu = 0.24, e = 0.97, mu = 0.16, mu_r = {}), "
       "Hertz with Mindlin history and rolling friction, dt = 1 us, gravity; a simple cubic lattice at 0.999 d "
-      "in a box of six walls; {} steps; each figure the fastest of {} runs\n\n",
-      deck.positions.size(), deck.material.rolling_friction, deck.steps, options.repeat);
+      "in a box of six walls; {} steps; each figure the fastest of {} runs; solver sphere pairs {} at once\n\n",
+      deck.positions.size(), deck.material.rolling_friction, deck.steps, options.repeat,
+      options.lanes == 0 ? solver::available_lanes().front() : options.lanes);
   std::cout << fmt::format("{:<8} {:>7} {:>10} {:>7} {:>18} {:>18} {:>10}\n", "code", "threads", "particles", "steps",
                            "contacts/particle", "particle-steps/s", "ns/p-step");
   // Each figure is the fastest of `repeat` runs: on a shared machine the slowest runs measure the
@@ -202,7 +203,7 @@ int bench_command(const BenchOptions& options) {
       else keep_faster(all[at], std::move(m));
       ++at;
     };
-    for (int t : options.threads) take(run_solver_bench(deck, t));
+    for (int t : options.threads) take(run_solver_bench(deck, t, options.lanes));
     if (options.lammps)
       for (int t : options.threads) take(run_lammps_bench(deck, t, lammps_dir(t)));
   }
@@ -244,7 +245,7 @@ int bench_command(const BenchOptions& options) {
     for (long n : {1000L, 10000L, 100000L}) {
       const long steps = std::clamp(20000000L / n, 200L, 20000L);
       const lammps::ManySpheres d = bench::glass_bead_lattice(n, steps, static_cast<int>(steps));
-      Measured s = fastest([&] { return run_solver_bench(d, 1); });
+      Measured s = fastest([&] { return run_solver_bench(d, 1, options.lanes); });
       all.push_back(s);
       std::cout << fmt::format("{:<8} {:>10} {:>7} {:>12.1f} {:>20.0f} B\n", "solver", n, steps,
                                1e9 / s.particle_steps_per_s, s.memory_bytes_per_particle);

@@ -107,6 +107,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   bench->add_option("--rolling-friction", bench_options.rolling_friction, "mu_r of the beads (default 0.09)")
       ->check(CLI::NonNegativeNumber);
+  bench->add_option("--lanes", bench_options.lanes,
+                    "solver sphere pairs computed at once: 1, 2, 4 or 8 (default: the widest this CPU runs)")
+      ->check(CLI::IsMember({1, 2, 4, 8}));
   bench->add_flag("--scaling", bench_options.scaling, "also 1k, 10k and 100k spheres: cost per particle-step");
   bench->add_option("--json", bench_options.json_path, "write the figures as JSON");
   bench->add_option("--work", bench_options.work_dir, "folder for the LAMMPS decks and logs (default reports/bench)");

@@ -26,6 +26,19 @@ void parallel_for(long count, int threads, Body&& body) {
   for (long k = 0; k < count; ++k) body(k);
 }
 
+// parallel_for over `count` blocks of work that together hold `items` items: as many threads as the
+// items pay for.
+template <class Body>
+void parallel_blocks(long count, long items, int threads, Body&& body) {
+  threads = std::min(static_cast<long>(threads_for(items, threads)), std::max(1L, count));
+  if (threads <= 1) {
+    for (long k = 0; k < count; ++k) body(k);
+    return;
+  }
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (long k = 0; k < count; ++k) body(k);
+}
+
 // max over k of value(k); the maximum is exact, so the result does not depend on `threads`.
 template <class Value>
 double parallel_max(long count, int threads, Value&& value) {

@@ -29,8 +29,27 @@ auto law_class(const Body& b) {
 
 }  // namespace
 
+std::vector<int> available_lanes() {
+  std::vector<int> widths;
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma")) widths.push_back(8);
+  if (__builtin_cpu_supports("avx2")) widths.push_back(4);
+  widths.push_back(2);  // SSE2: every x86-64
+  widths.push_back(1);
+  return widths;
+}
+
 ParticleSystem::ParticleSystem(std::vector<Body> bodies, Settings settings, ParticleOptions options)
     : specs_(std::move(bodies)), settings_(settings), threads_(std::max(1, options.threads)) {
+  const std::vector<int> widths = available_lanes();
+  lanes_ = options.lanes == 0 ? widths.front() : options.lanes;
+  if (std::find(widths.begin(), widths.end(), lanes_) == widths.end())
+    throw std::invalid_argument("solver: this CPU cannot compute " + std::to_string(options.lanes) +
+                                " sphere pairs at once (it can: " + [&] {
+                                  std::string list;
+                                  for (int w : widths) list += (list.empty() ? "" : ", ") + std::to_string(w);
+                                  return list;
+                                }() + ")");
   const std::size_t n = specs_.size();
   position_.resize(n);
   velocity_.resize(n);
@@ -41,6 +60,8 @@ ParticleSystem::ParticleSystem(std::vector<Body> bodies, Settings settings, Part
   inertia_.resize(n, 0.0);
   inverse_inertia_.resize(n, 0.0);
   free_.resize(n, 0);
+  moves_.resize(n, 0);
+  free_lanes_.resize(n, 0);
   plate_.resize(n, 0);
   loads_.resize(n);
   double smallest = kInfinity;
@@ -56,6 +77,8 @@ ParticleSystem::ParticleSystem(std::vector<Body> bodies, Settings settings, Part
     radius_[k] = b.radius;
     mass_[k] = b.mass;
     free_[k] = moves_freely(b);
+    moves_[k] = b.shape != Shape::plate && b.motion != Motion::fixed;
+    free_lanes_[k] = free_[k] ? -1 : 0;
     plate_[k] = b.shape == Shape::plate;
     if (plate_[k]) {
       plates_.push_back(static_cast<int>(k));
@@ -104,6 +127,33 @@ bool ParticleSystem::needs_rebuild() const {
   return std::sqrt(largest) > 0.5 * skin_;
 }
 
+void ParticleSystem::Slots::resize(std::size_t n) {
+  key.assign(n, PairKey{});
+  body_i.assign(n, 0);
+  body_j.assign(n, 0);
+  law.assign(n, 0);
+  touching.assign(n, 0);
+  impact_speed.assign(n, 0.0);
+  overlap.assign(n, 0.0);
+  normal_force.assign(n, 0.0);
+  cohesion.assign(n, 0.0);
+  sliding.assign(n, 0);
+  for (int d = 0; d < 3; ++d) {
+    displacement[d].assign(n, 0.0);
+    normal[d].assign(n, 0.0);
+    tangential_force[d].assign(n, 0.0);
+  }
+}
+
+namespace {
+
+Vec3 get(const std::vector<double> (&a)[3], long k) { return {a[0][k], a[1][k], a[2][k]}; }
+void put(std::vector<double> (&a)[3], long k, const Vec3& v) {
+  for (int d = 0; d < 3; ++d) a[d][k] = v[d];
+}
+
+}  // namespace
+
 void ParticleSystem::rebuild() {
   // Candidates: sphere pairs within the skin, and each sphere against each plate it is within the
   // skin of. Sorted by key, which is System's order of contacts.
@@ -113,116 +163,172 @@ void ParticleSystem::rebuild() {
       if (radius_[s] - (position_[s] - position_[p]).dot(plate_normal_[p]) > -skin_) keys.push_back({s, p});
   std::sort(keys.begin(), keys.end());
 
-  // Laws by class of the two bodies (built once per pair of classes), history by body pair.
-  std::vector<Slot> next(keys.size());
-  std::size_t old = 0;
-  for (std::size_t k = 0; k < keys.size(); ++k) {
-    Slot& s = next[k];
-    s.key = keys[k];
-    while (old < slots_.size() && slots_[old].key < s.key) ++old;
-    if (old < slots_.size() && slots_[old].key == s.key) {
-      s = slots_[old];  // history, law and last forces
+  // Where each key goes (sphere pairs first, then plates, each in key order); laws by class of the
+  // two bodies (built once per pair of classes), history by body pair.
+  const std::size_t count = keys.size();
+  long pairs = 0;
+  for (const PairKey& key : keys) pairs += !plate_[key.j];
+  Slots next;
+  next.resize(count);
+  std::vector<int> order(count);
+  long pair_at = 0, plate_at = pairs;
+  std::size_t old = 0;  // walks key_order_
+  for (std::size_t k = 0; k < count; ++k) {
+    const PairKey key = keys[k];
+    const int at = static_cast<int>(plate_[key.j] ? plate_at++ : pair_at++);
+    order[k] = at;
+    next.key[at] = key;
+    next.body_i[at] = key.i;
+    next.body_j[at] = key.j;
+    while (old < key_order_.size() && slots_.key[key_order_[old]] < key) ++old;
+    if (old < key_order_.size() && slots_.key[key_order_[old]] == key) {
+      const int from = key_order_[old];  // history and law
+      next.law[at] = slots_.law[from];
+      next.touching[at] = slots_.touching[from];
+      next.impact_speed[at] = slots_.impact_speed[from];
+      for (int d = 0; d < 3; ++d) next.displacement[d][at] = slots_.displacement[d][from];
       continue;
     }
-    const auto pair_class = std::make_pair(class_of_[s.key.i], class_of_[s.key.j]);
+    const auto pair_class = std::make_pair(class_of_[key.i], class_of_[key.j]);
     auto found = law_of_classes_.find(pair_class);
     if (found == law_of_classes_.end()) {
-      laws_.push_back(make_pair_law(specs_[s.key.i], specs_[s.key.j], settings_));
+      laws_.push_back(make_pair_law(specs_[key.i], specs_[key.j], settings_));
+      coefficients_.push_back(contact_coefficients(laws_.back()));
       found = law_of_classes_.emplace(pair_class, static_cast<int>(laws_.size()) - 1).first;
     }
-    s.law = found->second;
+    next.law[at] = found->second;
   }
   slots_ = std::move(next);
-  slot_loads_.assign(slots_.size(), SlotLoad{});
-  for (std::size_t k = 0; k < slots_.size(); ++k) slot_loads_[k].touching = false;  // set by the next pass
+  key_order_ = std::move(order);
+  pair_count_ = pairs;
+  slot_loads_.assign(count, SlotLoad{});  // touching set by the next pass
+  slot_resistance_.assign(count, SlotResistance{});
 
   // Each body's slots, in key order: the order System adds them to the body's load.
   const std::size_t n = specs_.size();
   body_start_.assign(n + 1, 0);
-  for (const Slot& s : slots_) {
-    ++body_start_[s.key.i + 1];
-    ++body_start_[s.key.j + 1];
+  for (const PairKey& key : slots_.key) {
+    ++body_start_[key.i + 1];
+    ++body_start_[key.j + 1];
   }
   for (std::size_t k = 0; k < n; ++k) body_start_[k + 1] += body_start_[k];
   body_slots_.resize(body_start_[n]);
   std::vector<int> fill(body_start_.begin(), body_start_.end() - 1);
   // entries are slot * 2 + side (0: the body is the slot's i, 1: its j)
-  for (std::size_t k = 0; k < slots_.size(); ++k) {
-    body_slots_[fill[slots_[k].key.i]++] = static_cast<int>(2 * k);
-    body_slots_[fill[slots_[k].key.j]++] = static_cast<int>(2 * k + 1);
+  for (int at : key_order_) {
+    body_slots_[fill[slots_.key[at].i]++] = 2 * at;
+    body_slots_[fill[slots_.key[at].j]++] = 2 * at + 1;
   }
   built_at_ = position_;
   ++rebuilds_;
 }
 
 // One contact point, as System::add_contact: normal -> cohesion -> Coulomb limit -> tangential.
-// This pass and the resistance pass are `flatten`ed: every force function inlined into the loop body
-// (measured 262 -> 235 ns a particle-step on the bench deck, the same bits).
-void ParticleSystem::contact_pass() {
-  const long count = static_cast<long>(slots_.size());
-  detail::parallel_for(count, threads_, [&](long k) __attribute__((flatten)) {
-    Slot& s = slots_[k];
-    const int i = s.key.i, j = s.key.j;
-    const BodyKinematics ki{position_[i], velocity_[i], angular_velocity_[i]};
-    const BodyKinematics kj{position_[j], velocity_[j], angular_velocity_[j]};
-    const ContactGeometry g = plate_[j] ? sphere_plate(ki, radius_[i], kj, plate_normal_[j])
-                                        : sphere_sphere(ki, radius_[i], kj, radius_[j]);
-    if (!(g.overlap > 0.0)) {  // contacts that do not appear this step lose their history (SPEC 3)
-      s.touching = false;
-      slot_loads_[k].touching = false;
-      s.state = ContactState{};
-      return;
-    }
-    if (!s.touching) s.state = new_contact_state(g, settings_);
-    s.touching = true;
-    const ContactForces f = contact_forces(laws_[s.law], g, s.state, settings_);
-    s.normal = g.normal;
-    s.overlap = g.overlap;
-    s.normal_force = f.normal_force;
-    s.cohesion = f.cohesion;
-    s.tangential_force = f.tangential.force;
-    s.sliding = f.tangential.sliding;
-    SlotLoad& load = slot_loads_[k];
-    load.touching = true;
-    load.force_on_j = f.force_on_j;
-    load.torque_i = f.torque_i;
-    load.torque_j = f.torque_j;
+// `flatten`ed: every force function inlined (measured 262 -> 235 ns a particle-step on the bench
+// deck, the same bits).
+__attribute__((flatten)) void ParticleSystem::contact_slot(long k) {
+  const int i = slots_.key[k].i, j = slots_.key[k].j;
+  const BodyKinematics ki{position_[i], velocity_[i], angular_velocity_[i]};
+  const BodyKinematics kj{position_[j], velocity_[j], angular_velocity_[j]};
+  const ContactGeometry g = plate_[j] ? sphere_plate(ki, radius_[i], kj, plate_normal_[j])
+                                      : sphere_sphere(ki, radius_[i], kj, radius_[j]);
+  if (!(g.overlap > 0.0)) {  // contacts that do not appear this step lose their history (SPEC 3)
+    slots_.touching[k] = 0;
+    slot_loads_[k].touching = false;
+    put(slots_.displacement, k, Vec3::Zero());
+    slots_.impact_speed[k] = 0.0;
+    return;
+  }
+  ContactState state = slots_.touching[k] ? ContactState{get(slots_.displacement, k), slots_.impact_speed[k]}
+                                          : new_contact_state(g, settings_);
+  const ContactForces f = contact_forces(coefficients_[slots_.law[k]], g, state, settings_);
+  slots_.touching[k] = -1;
+  put(slots_.displacement, k, state.tangential_displacement);
+  slots_.impact_speed[k] = state.impact_speed;
+  put(slots_.normal, k, g.normal);
+  slots_.overlap[k] = g.overlap;
+  slots_.normal_force[k] = f.normal_force;
+  slots_.cohesion[k] = f.cohesion;
+  put(slots_.tangential_force, k, f.tangential.force);
+  slots_.sliding[k] = f.tangential.sliding ? -1 : 0;
+  SlotLoad& load = slot_loads_[k];
+  load.touching = true;
+  load.force_on_j = f.force_on_j;
+  load.torque_i = f.torque_i;
+  load.torque_j = f.torque_j;
+}
+
+template <class Pass>
+void ParticleSystem::over_pair_chunks(Pass&& pass) {
+  constexpr long kChunksPerBlock = 16;  // a thread takes runs of neighbouring slots
+  const long chunks = (pair_count_ + lanes_ - 1) / lanes_;
+  const long blocks = (chunks + kChunksPerBlock - 1) / kChunksPerBlock;
+  detail::parallel_blocks(blocks, pair_count_, threads_, [&](long b) {
+    const long first = b * kChunksPerBlock;
+    pass(first, std::min(chunks, first + kChunksPerBlock));
   });
 }
 
-// Rolling and spinning of each touching sphere contact against the angular velocities the bodies
-// would reach under every contact load (see the header for how this differs from System).
-void ParticleSystem::resistance_pass() {
+// The plate contacts one at a time, the sphere pairs `lanes_` at a time (pair_pass.h).
+void ParticleSystem::contact_pass() {
   const long count = static_cast<long>(slots_.size());
+  const long first = lanes_ == 1 ? 0 : pair_count_;
+  detail::parallel_for(count - first, threads_, [&](long k) { contact_slot(first + k); });
+  if (lanes_ == 1) return;
+  over_pair_chunks([&](long a, long b) {
+    switch (lanes_) {
+      case 8: pair_contacts<8>(a, b); break;
+      case 4: pair_contacts<4>(a, b); break;
+      default: pair_contacts<2>(a, b); break;
+    }
+  });
+}
+
+// Rolling and spinning of one touching contact against the angular velocities the bodies would
+// reach under every contact load (see the header for how this differs from System).
+__attribute__((flatten)) void ParticleSystem::resistance_slot(long k) {
+  if (!slots_.touching[k]) return;
   const double dt = settings_.dt;
   auto predicted = [&](int body, const Vec3& torque) -> Vec3 {
     if (!free_[body]) return angular_velocity_[body];
     return angular_velocity_[body] + dt * inverse_inertia_[body] * torque;
   };
-  detail::parallel_for(count, threads_, [&](long k) __attribute__((flatten)) {
-    Slot& s = slots_[k];
-    if (!s.touching) return;
-    const int i = s.key.i, j = s.key.j;
-    const PairLaw& pair = laws_[s.law];
-    ContactGeometry g;
-    g.normal = s.normal;
-    g.overlap = s.overlap;
-    g.radius_i = radius_[i];
-    g.radius_j = plate_[j] ? kInfinity : radius_[j];
-    g.j_is_plate = plate_[j];
-    const InverseInertia inverse{inverse_inertia_[i], inverse_inertia_[j]};
-    // Without a coefficient the torques are zero (as rolling.h and spinning.h return): skip the
-    // predicted angular velocities they would not read.
-    s.rolling = TorquePair{};
-    if (pair.coefficients.rolling_friction > 0.0 && s.normal_force != 0.0)
-      s.rolling = rolling_torque(g, predicted(i, loads_[i].torque), predicted(j, loads_[j].torque),
-                                 pair.coefficients.rolling_friction, s.normal_force, inverse, dt);
-    s.spinning = TorquePair{};
-    if (pair.coefficients.spinning_friction > 0.0 && s.normal_force != 0.0) {
-      const Vec3 torque_i = loads_[i].torque + s.rolling.on_i;
-      const Vec3 torque_j = loads_[j].torque + s.rolling.on_j;
-      s.spinning = spinning_torque(g, predicted(i, torque_i), predicted(j, torque_j),
-                                   pair.coefficients.spinning_friction, s.normal_force, inverse, dt);
+  const int i = slots_.key[k].i, j = slots_.key[k].j;
+  const PairLaw& pair = laws_[slots_.law[k]];
+  ContactGeometry g;
+  g.normal = get(slots_.normal, k);
+  g.overlap = slots_.overlap[k];
+  g.radius_i = radius_[i];
+  g.radius_j = plate_[j] ? kInfinity : radius_[j];
+  g.j_is_plate = plate_[j];
+  const InverseInertia inverse{inverse_inertia_[i], inverse_inertia_[j]};
+  const double normal_force = slots_.normal_force[k];
+  SlotResistance& r = slot_resistance_[k];
+  // Without a coefficient the torques are zero (as rolling.h and spinning.h return): skip the
+  // predicted angular velocities they would not read.
+  r.rolling = TorquePair{};
+  if (pair.coefficients.rolling_friction > 0.0 && normal_force != 0.0)
+    r.rolling = rolling_torque(g, predicted(i, loads_[i].torque), predicted(j, loads_[j].torque),
+                               pair.coefficients.rolling_friction, normal_force, inverse, dt);
+  r.spinning = TorquePair{};
+  if (pair.coefficients.spinning_friction > 0.0 && normal_force != 0.0) {
+    const Vec3 torque_i = loads_[i].torque + r.rolling.on_i;
+    const Vec3 torque_j = loads_[j].torque + r.rolling.on_j;
+    r.spinning = spinning_torque(g, predicted(i, torque_i), predicted(j, torque_j),
+                                 pair.coefficients.spinning_friction, normal_force, inverse, dt);
+  }
+}
+
+void ParticleSystem::resistance_pass() {
+  const long count = static_cast<long>(slots_.size());
+  const long first = lanes_ == 1 ? 0 : pair_count_;
+  detail::parallel_for(count - first, threads_, [&](long k) { resistance_slot(first + k); });
+  if (lanes_ == 1) return;
+  over_pair_chunks([&](long a, long b) {
+    switch (lanes_) {
+      case 8: pair_resistance<8>(a, b); break;
+      case 4: pair_resistance<4>(a, b); break;
+      default: pair_resistance<2>(a, b); break;
     }
   });
 }
@@ -232,34 +338,46 @@ void ParticleSystem::compute_forces() {
   contact_pass();
   const long n = static_cast<long>(specs_.size());
   const bool gravity_on = time_ >= settings_.gravity_start;
-  // Each body: gravity, then its contacts in key order (System's order of additions).
+  // Each body: gravity, then its contacts in key order (System's order of additions), summed in
+  // locals and stored once (a store to loads_ inside the loop would make the compiler reload every
+  // array's address after it).
+  const SlotLoad* slot_loads = slot_loads_.data();
+  const int* entries = body_slots_.data();
   detail::parallel_for(n, threads_, [&](long k) {
-    BodyLoad load;
-    if (gravity_on && free_[k]) load.force += mass_[k] * settings_.gravity;
-    for (int at = body_start_[k]; at < body_start_[k + 1]; ++at) {
-      const int entry = body_slots_[at];
-      const SlotLoad& s = slot_loads_[entry >> 1];
+    double force[3] = {0.0, 0.0, 0.0}, torque[3] = {0.0, 0.0, 0.0};
+    if (gravity_on && free_[k])
+      for (int d = 0; d < 3; ++d) force[d] += mass_[k] * settings_.gravity[d];
+    for (int at = body_start_[k], end = body_start_[k + 1]; at < end; ++at) {
+      const int entry = entries[at];
+      const SlotLoad& s = slot_loads[entry >> 1];
       if (!s.touching) continue;
       if ((entry & 1) == 0) {
-        load.force -= s.force_on_j;
-        load.torque += s.torque_i;
+        for (int d = 0; d < 3; ++d) force[d] -= s.force_on_j[d];
+        for (int d = 0; d < 3; ++d) torque[d] += s.torque_i[d];
       } else {
-        load.force += s.force_on_j;
-        load.torque += s.torque_j;
+        for (int d = 0; d < 3; ++d) force[d] += s.force_on_j[d];
+        for (int d = 0; d < 3; ++d) torque[d] += s.torque_j[d];
       }
     }
-    loads_[k] = load;
+    loads_[k] = {Vec3(force[0], force[1], force[2]), Vec3(torque[0], torque[1], torque[2])};
   });
   resistance_pass();
+  const SlotResistance* resistance = slot_resistance_.data();
+  const std::int64_t* touching = slots_.touching.data();
   detail::parallel_for(n, threads_, [&](long k) {
-    for (int at = body_start_[k]; at < body_start_[k + 1]; ++at) {
-      const int entry = body_slots_[at];
-      const Slot& s = slots_[entry >> 1];
-      if (!s.touching) continue;
+    double torque[3] = {loads_[k].torque.x(), loads_[k].torque.y(), loads_[k].torque.z()};
+    for (int at = body_start_[k], end = body_start_[k + 1]; at < end; ++at) {
+      const int entry = entries[at];
+      const int slot = entry >> 1;
+      if (!touching[slot]) continue;
+      const SlotResistance& r = resistance[slot];
       const bool is_i = (entry & 1) == 0;
-      loads_[k].torque += is_i ? s.rolling.on_i : s.rolling.on_j;
-      loads_[k].torque += is_i ? s.spinning.on_i : s.spinning.on_j;
+      const Vec3& rolling = is_i ? r.rolling.on_i : r.rolling.on_j;
+      const Vec3& spinning = is_i ? r.spinning.on_i : r.spinning.on_j;
+      for (int d = 0; d < 3; ++d) torque[d] += rolling[d];
+      for (int d = 0; d < 3; ++d) torque[d] += spinning[d];
     }
+    loads_[k].torque = Vec3(torque[0], torque[1], torque[2]);
   });
 }
 
@@ -268,7 +386,7 @@ void ParticleSystem::integrate() {
   const double dt = settings_.dt;
   const long n = static_cast<long>(specs_.size());
   detail::parallel_for(n, threads_, [&](long k) {
-    if (plate_[k] || specs_[k].motion == Motion::fixed) return;
+    if (!moves_[k]) return;
     if (free_[k]) {
       velocity_[k] += dt * loads_[k].force / mass_[k];
       angular_velocity_[k] += sphere_spin_increment(loads_[k].torque, inertia_[k], dt);
@@ -281,18 +399,18 @@ void ParticleSystem::integrate() {
 
 std::vector<ContactRecord> ParticleSystem::contacts() const {
   std::vector<ContactRecord> out;
-  for (const Slot& s : slots_) {
-    if (!s.touching) continue;
+  for (int k : key_order_) {
+    if (!slots_.touching[k]) continue;
     ContactRecord r;
-    r.key = {s.key.i, s.key.j, 0};
-    r.normal = s.normal;
-    r.overlap = s.overlap;
-    r.normal_force = (s.normal_force - s.cohesion) * s.normal;
-    r.cohesion_force = -s.cohesion * s.normal;
-    r.tangential_force = s.tangential_force;
-    r.rolling_torque = s.rolling.on_i;
-    r.spinning_torque = s.spinning.on_i;
-    r.sliding = s.sliding;
+    r.key = {slots_.key[k].i, slots_.key[k].j, 0};
+    r.normal = get(slots_.normal, k);
+    r.overlap = slots_.overlap[k];
+    r.normal_force = (slots_.normal_force[k] - slots_.cohesion[k]) * r.normal;
+    r.cohesion_force = -slots_.cohesion[k] * r.normal;
+    r.tangential_force = get(slots_.tangential_force, k);
+    r.rolling_torque = slot_resistance_[k].rolling.on_i;
+    r.spinning_torque = slot_resistance_[k].spinning.on_i;
+    r.sliding = slots_.sliding[k] != 0;
     out.push_back(r);
   }
   return out;
@@ -300,7 +418,7 @@ std::vector<ContactRecord> ParticleSystem::contacts() const {
 
 std::size_t ParticleSystem::sphere_contacts() const {
   std::size_t count = 0;
-  for (const Slot& s : slots_) count += s.touching && !plate_[s.key.j];
+  for (long k = 0; k < pair_count_; ++k) count += slots_.touching[k] != 0;
   return count;
 }
 

@@ -168,12 +168,16 @@ TEST(SettlingBed, SettlesStopsEarlyAndTheBoxCarriesItsWeight) {
   const double settled = o.values.at("settle_time");
   EXPECT_LT(settled, 0.25);
   EXPECT_NEAR(one.trajectory.frames.back().time, settled + 0.02, 1e-9);
-  // At rest the box carries M g (Newton). A bed below E at both ends of the hold window T moves its
-  // momentum by at most 2 sqrt(2 M E): the ratio lies within 2 sqrt(2 E / M) / (g T) of 1 (~7e-3 here).
+  // At rest the box carries M g (Newton). A bed with kinetic energy E_0 at the start of the hold
+  // window T and E_1 at its end moves its momentum by at most sqrt(2 M E_0) + sqrt(2 M E_1): the
+  // ratio lies within that over M g T of 1. E_0 < 1e-11 J (the stop criterion); E_1 is measured
+  // (the bed need not stay below the threshold while it is held; ~1e-2 here).
   double mass = 0.0;
   for (const BodySpec& b : c.bodies) mass += b.shape == Shape::sphere ? b.mass : 0.0;
-  const double bound = 2.0 * std::sqrt(2.0 * 1e-11 / mass) / (9.81 * 0.02);
-  ASSERT_LT(o.values.at("kinetic_energy_end"), 1e-11);
+  const double end_energy = o.values.at("kinetic_energy_end");
+  ASSERT_LT(end_energy, 1e-9);  // still a bed at rest: far below a bead dropped by a diameter (1e-8 J)
+  const double bound =
+      (std::sqrt(2.0 * mass * 1e-11) + std::sqrt(2.0 * mass * end_energy)) / (mass * 9.81 * 0.02);
   EXPECT_NEAR(o.values.at("container_load_ratio"), 1.0, bound);
   EXPECT_EQ(o.values.at("escaped"), 0.0);
   // A random bed of spheres packs no denser than random close packing, 0.64; walls 3 diameters apart

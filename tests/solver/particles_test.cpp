@@ -164,6 +164,66 @@ TEST(ParticleSystem, OneAndTwoThreadsGiveTheSameBits) {
   EXPECT_GT(first_contacts, 1000u);  // a crowded cloud: every pass has work for both threads
 }
 
+// The sphere pairs W at a time (pair_pass.h, lanes.h) give the bits of one at a time, at every
+// width this CPU runs: a polydisperse cloud (each lane its own law), half its spheres with spinning
+// friction and DMT cohesion (lanes with and without a coefficient in one chunk), Hertz and Flores,
+// with the Coulomb clip and contacts that begin and end; and equal spheres (one law broadcast).
+TEST(ParticleSystem, EveryPairWidthGivesTheBitsOfOneAtATime) {
+  Material sticky = glass();
+  sticky.spinning_friction = 0.05;
+  sticky.cohesion.model = CohesionModel::dmt;
+  sticky.cohesion.dmt_coefficient = 2e-3;
+  std::vector<Body> mixed = random_cloud(1200, 23, true);
+  for (std::size_t k = 1; k < mixed.size(); k += 2) mixed[k].material = sticky;
+  std::vector<Body> equal = random_cloud(1200, 29, true);
+  for (Body& b : equal)
+    if (b.shape == Shape::sphere) b = sphere(b.position, 0.5e-3, glass());
+  for (NormalModel model : {NormalModel::hertz, NormalModel::flores})
+    for (const std::vector<Body>* bodies : {&mixed, &equal}) {
+      Settings settings = hertz_settings();
+      settings.model = model;
+      ParticleSystem one(*bodies, settings, {1, 0.0, 1});
+      std::vector<ParticleSystem> wide;
+      for (int lanes : available_lanes())
+        if (lanes > 1) wide.emplace_back(*bodies, settings, ParticleOptions{1, 0.0, lanes});
+      ASSERT_FALSE(wide.empty());  // SSE2's two lanes at least, on every x86-64
+      std::size_t sliding = 0, most_contacts = 0;
+      for (int n = 0; n < 120; ++n) {
+        one.step();
+        for (ParticleSystem& w : wide) w.step();
+        most_contacts = std::max(most_contacts, one.sphere_contacts());
+        for (const ContactRecord& r : one.contacts()) sliding += r.sliding;
+      }
+      for (const ParticleSystem& w : wide) {
+        const std::string label = std::string(to_string(model)) + (bodies == &mixed ? " mixed" : " equal") +
+                                  ", " + std::to_string(w.lanes()) + " lanes";
+        for (std::size_t k = 0; k < bodies->size(); ++k) {
+          const int b = static_cast<int>(k);
+          ASSERT_EQ(one.position(b), w.position(b)) << label << ", body " << k;
+          ASSERT_EQ(one.velocity(b), w.velocity(b)) << label << ", body " << k;
+          ASSERT_EQ(one.angular_velocity(b), w.angular_velocity(b)) << label << ", body " << k;
+          ASSERT_EQ(one.loads()[k].torque, w.loads()[k].torque) << label << ", body " << k;
+        }
+        const std::vector<ContactRecord> a = one.contacts(), c = w.contacts();
+        ASSERT_EQ(a.size(), c.size()) << label;
+        for (std::size_t k = 0; k < a.size(); ++k) {
+          ASSERT_EQ(a[k].normal_force, c[k].normal_force) << label;
+          ASSERT_EQ(a[k].cohesion_force, c[k].cohesion_force) << label;
+          ASSERT_EQ(a[k].tangential_force, c[k].tangential_force) << label;
+          ASSERT_EQ(a[k].rolling_torque, c[k].rolling_torque) << label;
+          ASSERT_EQ(a[k].spinning_torque, c[k].spinning_torque) << label;
+          ASSERT_EQ(a[k].sliding, c[k].sliding) << label;
+        }
+      }
+      EXPECT_GT(most_contacts, 500u);  // crowded: many full chunks and a short last one
+      EXPECT_GT(sliding, 0u);          // the Coulomb clip ran in some lanes
+    }
+}
+
+TEST(ParticleSystem, AWidthTheCpuCannotRunIsAnError) {
+  EXPECT_THROW(ParticleSystem(random_cloud(10, 1, true), hertz_settings(), {1, 0.0, 3}), std::invalid_argument);
+}
+
 void expect_same(const Trajectory& a, const Trajectory& b, const std::string& label) {
   ASSERT_EQ(a.frames.size(), b.frames.size()) << label;
   for (std::size_t f = 0; f < a.frames.size(); ++f) {

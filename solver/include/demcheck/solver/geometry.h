@@ -57,7 +57,8 @@ ContactGeometryOf<T> sphere_sphere(const BodyKinematicsOf<T>& i, std::type_ident
   ContactGeometryOf<T> g;
   const Vec3Of<T> centre_to_centre = j.position - i.position;
   const T distance = lanes::norm(centre_to_centre);
-  g.normal = lanes::select(distance > T(0.0), Vec3Of<T>(centre_to_centre / distance), lanes::unit_z<T>());
+  // one division, three products (a vector over a scalar would divide three times)
+  g.normal = lanes::select(distance > T(0.0), Vec3Of<T>(centre_to_centre * (T(1.0) / distance)), lanes::unit_z<T>());
   g.overlap = radius_i + radius_j - distance;
   g.arm_i = radius_i * g.normal;
   g.arm_j = -radius_j * g.normal;

@@ -31,16 +31,22 @@ template <>
 struct PackTypes<2> {
   typedef double raw __attribute__((vector_size(16)));
   typedef std::int64_t bits __attribute__((vector_size(16)));
+  typedef double unaligned __attribute__((vector_size(16), aligned(8)));
+  typedef std::int64_t unaligned_bits __attribute__((vector_size(16), aligned(8)));
 };
 template <>
 struct PackTypes<4> {
   typedef double raw __attribute__((vector_size(32)));
   typedef std::int64_t bits __attribute__((vector_size(32)));
+  typedef double unaligned __attribute__((vector_size(32), aligned(8)));
+  typedef std::int64_t unaligned_bits __attribute__((vector_size(32), aligned(8)));
 };
 template <>
 struct PackTypes<8> {
   typedef double raw __attribute__((vector_size(64)));
   typedef std::int64_t bits __attribute__((vector_size(64)));
+  typedef double unaligned __attribute__((vector_size(64), aligned(8)));
+  typedef std::int64_t unaligned_bits __attribute__((vector_size(64), aligned(8)));
 };
 
 // W doubles in one SIMD register (GCC vector extension; W = 2 SSE2, 4 AVX, 8 AVX-512).
@@ -62,6 +68,27 @@ struct Pack {
   }
   double operator[](int k) const { return v[k]; }
   void set(int k, double s) { v[k] = s; }
+  // W doubles from p on, and back (p needs no alignment beyond a double's)
+  static Pack load(const double* p) { return from_raw(*reinterpret_cast<const typename PackTypes<W>::unaligned*>(p)); }
+  void store(double* p) const { *reinterpret_cast<typename PackTypes<W>::unaligned*>(p) = v; }
+  // base[index[0]], ..., base[index[W - 1]] (a hardware gather where the target has one)
+  static Pack gather(const double* base, const int* index) {
+#if defined(__AVX512F__)
+    // (the masked forms with every lane set: the plain ones trip a false uninitialised warning in GCC 12)
+    if constexpr (W == 8)
+      return from_raw(_mm512_mask_i32gather_pd(_mm512_setzero_pd(), static_cast<__mmask8>(0xff),
+                                               _mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)), base, 8));
+#endif
+#if defined(__AVX2__)
+    if constexpr (W == 4)
+      return from_raw(_mm256_mask_i32gather_pd(_mm256_setzero_pd(), base,
+                                               _mm_loadu_si128(reinterpret_cast<const __m128i*>(index)),
+                                               _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), 8));
+#endif
+    Pack p;
+    for (int k = 0; k < W; ++k) p.v[k] = base[index[k]];
+    return p;
+  }
 
   friend Pack operator+(Pack a, Pack b) { return from_raw(a.v + b.v); }
   friend Pack operator-(Pack a, Pack b) { return from_raw(a.v - b.v); }
@@ -94,6 +121,28 @@ struct Mask {
     for (int k = 0; k < W; ++k) m[k] = b ? -1 : 0;
   }
   bool operator[](int k) const { return m[k] != 0; }
+  static Mask load(const std::int64_t* p) {
+    return from_raw(*reinterpret_cast<const typename PackTypes<W>::unaligned_bits*>(p));
+  }
+  void store(std::int64_t* p) const { *reinterpret_cast<typename PackTypes<W>::unaligned_bits*>(p) = m; }
+  // base[index[0]], ..., base[index[W - 1]]
+  static Mask gather(const std::int64_t* base, const int* index) {
+#if defined(__AVX512F__)
+    if constexpr (W == 8)
+      return from_raw(reinterpret_cast<typename Pack<W>::bits>(_mm512_mask_i32gather_epi64(
+          _mm512_setzero_si512(), static_cast<__mmask8>(0xff),
+          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)), base, 8)));
+#endif
+#if defined(__AVX2__)
+    if constexpr (W == 4)
+      return from_raw(reinterpret_cast<typename Pack<W>::bits>(_mm256_mask_i32gather_epi64(
+          _mm256_setzero_si256(), reinterpret_cast<const long long*>(base),
+          _mm_loadu_si128(reinterpret_cast<const __m128i*>(index)), _mm256_set1_epi64x(-1), 8)));
+#endif
+    Mask k;
+    for (int l = 0; l < W; ++l) k.m[l] = base[index[l]];
+    return k;
+  }
   void set(int k, bool b) { m[k] = b ? -1 : 0; }
   friend Mask operator&(Mask a, Mask b) { return from_raw(a.m & b.m); }
   friend Mask operator|(Mask a, Mask b) { return from_raw(a.m | b.m); }
@@ -157,7 +206,8 @@ inline bool any(bool b) { return b; }
 template <int W>
 Pack<W> sqrt(Pack<W> x) {
 #if defined(__AVX512F__)
-  if constexpr (W == 8) return Pack<W>::from_raw(_mm512_sqrt_pd(x.v));
+  // (the masked form with every lane set: _mm512_sqrt_pd trips a false uninitialised warning in GCC 12)
+  if constexpr (W == 8) return Pack<W>::from_raw(_mm512_mask_sqrt_pd(x.v, static_cast<__mmask8>(0xff), x.v));
 #endif
 #if defined(__AVX__)
   if constexpr (W == 4) return Pack<W>::from_raw(_mm256_sqrt_pd(x.v));

@@ -13,6 +13,7 @@
 // Spheres' orientations are not integrated (a sphere's contact geometry does not depend on it).
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <utility>
 #include <vector>
@@ -27,7 +28,13 @@ namespace demcheck::solver {
 struct ParticleOptions {
   int threads = 1;
   double skin = 0.0;  // [m] of the neighbour list; 0 = 0.1 x the smallest sphere diameter
+  // Sphere pairs computed this many at once (lanes.h): 0 = the widest this CPU runs (8 with
+  // AVX-512, 4 with AVX2, else 2); 1 = one at a time. Every width gives the same bits.
+  int lanes = 0;
 };
+
+// The pair widths this CPU can run, widest first (8, 4, 2, 1 as available).
+std::vector<int> available_lanes();
 
 class ParticleSystem {
  public:
@@ -61,49 +68,79 @@ class ParticleSystem {
   // classes: no n x n table).
   double shortest_contact_time() const;
   std::size_t candidates() const { return slots_.size(); }
+  int lanes() const { return lanes_; }
   double skin() const { return skin_; }
 
  private:
-  // One candidate contact. What the per-body sums read (force and torques) is kept apart in
-  // SlotLoad, so that the gathers touch 80 bytes a contact instead of the whole slot.
-  struct Slot {
-    PairKey key;
-    int law = 0;
-    bool touching = false;
-    bool sliding = false;
-    ContactState state;
-    Vec3 normal = Vec3::Zero();
-    double overlap = 0.0;
-    double normal_force = 0.0;  // F_n without cohesion
-    double cohesion = 0.0;      // F_c, acting along -n on j
-    Vec3 tangential_force = Vec3::Zero();
-    TorquePair rolling, spinning;
+  // The candidate contacts, a field an array (structure of arrays: the pair pass reads and writes a
+  // field of W neighbouring slots with one instruction). The sphere pairs come first, in key order,
+  // then the sphere-plate slots, in key order; key_order_ lists every slot in key order.
+  struct Slots {
+    std::vector<PairKey> key;
+    std::vector<int> body_i, body_j;  // key.i and key.j again, a field each for the lanes' gathers
+    std::vector<int> law;
+    std::vector<std::int64_t> touching;  // -1 (every bit) while touching, else 0: a lane mask
+    std::vector<double> displacement[3];  // delta_t, the history (contact.h ContactState)
+    std::vector<double> impact_speed;     // v_o
+    std::vector<double> normal[3];
+    std::vector<double> overlap;
+    std::vector<double> normal_force;  // F_n without cohesion
+    std::vector<double> cohesion;      // F_c, acting along -n on j
+    std::vector<double> tangential_force[3];
+    std::vector<std::int64_t> sliding;  // -1 or 0, as touching
+    std::size_t size() const { return key.size(); }
+    void resize(std::size_t n);
   };
+  // What the per-body sums read of a slot, kept together so that a sum touches 80 bytes a contact.
   struct SlotLoad {
     Vec3 force_on_j = Vec3::Zero();
     Vec3 torque_i = Vec3::Zero(), torque_j = Vec3::Zero();
     bool touching = false;
+  };
+  struct SlotResistance {
+    TorquePair rolling, spinning;
   };
 
   void rebuild();
   bool needs_rebuild() const;
   void contact_pass();
   void resistance_pass();
+  void contact_slot(long k);     // one slot, one lane
+  void resistance_slot(long k);  // one slot, one lane
+  // The sphere pairs [first * W, last * W) (slots 0 .. pair_count_), W at a time (pair_pass.h, one
+  // instantiation per instruction set).
+  template <int W>
+  void pair_contacts(long first, long last);
+  template <int W>
+  void pair_resistance(long first, long last);
+  template <class T>
+  ContactCoefficientsOf<T> lane_coefficients(long base, int lanes) const;
+  bool one_law(long base, int lanes) const;
+  // Runs pass(first chunk, last chunk) over the sphere pairs in blocks of chunks, on the threads.
+  template <class Pass>
+  void over_pair_chunks(Pass&& pass);
 
   std::vector<Body> specs_;  // as given: shape, motion, material, size; the state is in the arrays
   Settings settings_;
   int threads_ = 1;
+  int lanes_ = 1;
   double skin_ = 0.0;
   std::vector<Vec3> position_, velocity_, angular_velocity_, plate_normal_;
   std::vector<double> radius_, mass_, inertia_, inverse_inertia_;
   std::vector<char> free_, plate_;
+  std::vector<char> moves_;  // free or prescribed: integrated
+  std::vector<std::int64_t> free_lanes_;  // free_ as lane masks (-1 or 0) for the pair passes' gathers
   std::vector<int> spheres_, plates_;
   std::vector<Vec3> built_at_;  // positions at the last rebuild
   std::vector<PairLaw> laws_;
+  std::vector<ContactCoefficients> coefficients_;  // laws_[k]'s, as the contact pipeline reads them
   std::vector<int> class_of_;                           // bodies equal in all a law depends on share a class
   std::map<std::pair<int, int>, int> law_of_classes_;   // (class i, class j) -> laws_ index
-  std::vector<Slot> slots_;               // sorted by key
-  std::vector<SlotLoad> slot_loads_;      // slots_[k]'s loads
+  Slots slots_;
+  long pair_count_ = 0;              // slots [0, pair_count_) are sphere pairs
+  std::vector<int> key_order_;       // every slot, in key order
+  std::vector<SlotLoad> slot_loads_;  // slots_[k]'s loads
+  std::vector<SlotResistance> slot_resistance_;
   std::vector<int> body_start_, body_slots_;  // per body, its slots in key order (slot * 2 + side)
   std::vector<BodyLoad> loads_;
   long steps_ = 0, rebuilds_ = 0;

@@ -49,7 +49,7 @@ TorquePairOf<T> rolling_torque(const ContactGeometryOf<T>& g, const Vec3Of<T>& p
   const T lambda_limit = rolling_friction * lanes::abs(normal_force);
   const T lambda = lanes::select(response > T(0.0), lanes::min(lambda_limit, T(speed / (T(dt) * response))),
                                  lambda_limit);
-  const Vec3Of<T> axis = lanes::cross(g.normal, rolling_velocity) / speed;
+  const Vec3Of<T> axis = lanes::cross(g.normal, rolling_velocity) * (T(1.0) / speed);
   // no torque without a coefficient, a normal force or a relative rolling
   const TruthOf<T> acts = (rolling_friction > T(0.0)) & (normal_force != T(0.0)) & (speed != T(0.0));
   TorquePairOf<T> t;

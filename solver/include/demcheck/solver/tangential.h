@@ -49,9 +49,10 @@ using TangentialForce = TangentialForceOf<double>;
 template <class T>
 Vec3Of<T> project_onto_tangent_plane(const Vec3Of<T>& displacement, const Vec3Of<T>& normal) {
   const Vec3Of<T> projected = displacement - lanes::dot(displacement, normal) * normal;
-  const T projected_length = lanes::norm(projected);
-  const Vec3Of<T> rescaled = projected * (lanes::norm(displacement) / projected_length);
-  return lanes::select(projected_length == T(0.0), lanes::zero<T>(), rescaled);
+  const T projected_squared = lanes::dot(projected, projected);
+  // |delta_t| / |projected| with one square root
+  const Vec3Of<T> rescaled = projected * lanes::sqrt(lanes::dot(displacement, displacement) / projected_squared);
+  return lanes::select(projected_squared == T(0.0), lanes::zero<T>(), rescaled);
 }
 inline Vec3 project_onto_tangent_plane(const Vec3& displacement, const Vec3& normal) {
   return project_onto_tangent_plane<double>(displacement, normal);
@@ -81,7 +82,7 @@ TangentialForceOf<T> tangential_force(const TangentialParametersOf<T>& p, const 
   t.force = lanes::select(clipped, Vec3Of<T>(trial * (coulomb_limit / trial_magnitude)), trial);
   const Vec3Of<T> spring_force =
       reset == CoulombReset::spring ? t.force : Vec3Of<T>(t.force + dashpot * g.tangential_velocity);
-  t.displacement = lanes::select(clipped & (spring > T(0.0)), Vec3Of<T>(-spring_force / spring), t.displacement);
+  t.displacement = lanes::select(clipped & (spring > T(0.0)), Vec3Of<T>(spring_force * (T(-1.0) / spring)), t.displacement);
   t.sliding = clipped;
   return t;
 }

@@ -1,0 +1,256 @@
+// The sphere-pair contact pass, W pairs at a time: the lanes are gathered from the slots, the
+// contact pipeline of contact.h runs once on Pack<W> (the same function the one-contact path runs on
+// double), and each lane's results are written back to its own slot. Included by one source file
+// per instruction set (pair_pass_sse2.cpp, _avx2.cpp, _avx512.cpp), each compiled for its own
+// target and instantiating its own width; `flatten` inlines every function the pass calls, so no
+// inline function compiled for a wider target is shared with the rest of the program.
+#pragma once
+
+#include <algorithm>
+
+#include "demcheck/solver/contact.h"
+#include "demcheck/solver/particles.h"
+#include "demcheck/solver/spinning.h"
+
+namespace demcheck::solver {
+
+namespace pair_lanes {
+
+template <class T>
+void put(V3<T>& v, int lane, const Vec3& x) {
+  v.x.set(lane, x.x());
+  v.y.set(lane, x.y());
+  v.z.set(lane, x.z());
+}
+
+template <class T>
+Vec3 take(const V3<T>& v, int lane) {
+  return {v.x[lane], v.y[lane], v.z[lane]};
+}
+
+// W neighbouring slots' field from `base` on; a short last chunk (`lanes` < W) repeats its last
+// slot in the idle lanes, and nothing is stored from them.
+template <class Lanes, class Value>
+Lanes load(const std::vector<Value>& field, long base, int lanes) {
+  constexpr int W = sizeof(Lanes) / sizeof(Value);
+  if (lanes == W) return Lanes::load(field.data() + base);
+  Value lane[W];
+  for (int l = 0; l < W; ++l) lane[l] = field[base + std::min(l, lanes - 1)];
+  return Lanes::load(lane);
+}
+
+template <class Lanes, class Value>
+void store(std::vector<Value>& field, long base, int lanes, const Lanes& x) {
+  constexpr int W = sizeof(Lanes) / sizeof(Value);
+  if (lanes == W) return x.store(field.data() + base);
+  Value lane[W];
+  x.store(lane);
+  for (int l = 0; l < lanes; ++l) field[base + l] = lane[l];
+}
+
+// The lanes' bodies: W neighbouring entries of `field` from `base` on, in place, or copied into
+// `copy` for a short last chunk.
+template <int W>
+const int* lane_bodies(const std::vector<int>& field, long base, int lanes, int (&copy)[W]) {
+  if (lanes == W) return field.data() + base;
+  for (int l = 0; l < W; ++l) copy[l] = field[base + std::min(l, lanes - 1)];
+  return copy;
+}
+
+// Each lane's body vector, the three doubles at first[stride * body[l]] on.
+template <class T>
+V3<T> gather(const double* first, int stride, const int* body) {
+  constexpr int W = T::width;
+  int index[W];
+  for (int l = 0; l < W; ++l) index[l] = stride * body[l];
+  return {T::gather(first, index), T::gather(first + 1, index), T::gather(first + 2, index)};
+}
+
+template <class T>
+V3<T> gather(const std::vector<Vec3>& field, const int* body) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(double));
+  return gather<T>(field.data()->data(), 3, body);
+}
+
+template <class T>
+T gather(const std::vector<double>& field, const int* body) {
+  return T::gather(field.data(), body);
+}
+
+template <class T>
+TruthOf<T> gather(const std::vector<std::int64_t>& field, const int* body) {
+  return TruthOf<T>::gather(field.data(), body);
+}
+
+template <class T>
+V3<T> load(const std::vector<double> (&field)[3], long base, int lanes) {
+  return {load<T>(field[0], base, lanes), load<T>(field[1], base, lanes), load<T>(field[2], base, lanes)};
+}
+
+template <class T>
+void store(std::vector<double> (&field)[3], long base, int lanes, const V3<T>& x) {
+  store(field[0], base, lanes, x.x);
+  store(field[1], base, lanes, x.y);
+  store(field[2], base, lanes, x.z);
+}
+
+}  // namespace pair_lanes
+
+// The contact pass of sphere pairs, as contact_slot lane by lane.
+template <int W>
+__attribute__((flatten)) void ParticleSystem::pair_contacts(long first, long last) {
+  using T = Pack<W>;
+  using Truth = TruthOf<T>;
+  using namespace pair_lanes;
+  for (long chunk = first; chunk < last; ++chunk) {
+    const long base = chunk * W;
+    const int lanes = static_cast<int>(std::min<long>(W, pair_count_ - base));
+    int copy_i[W], copy_j[W];
+    const int* body_i = lane_bodies(slots_.body_i, base, lanes, copy_i);
+    const int* body_j = lane_bodies(slots_.body_j, base, lanes, copy_j);
+    const BodyKinematicsOf<T> ki{gather<T>(position_, body_i), gather<T>(velocity_, body_i),
+                                 gather<T>(angular_velocity_, body_i)};
+    const BodyKinematicsOf<T> kj{gather<T>(position_, body_j), gather<T>(velocity_, body_j),
+                                 gather<T>(angular_velocity_, body_j)};
+    const T radius_i = gather<T>(radius_, body_i), radius_j = gather<T>(radius_, body_j);
+    const ContactCoefficientsOf<T> law = lane_coefficients<T>(base, lanes);
+
+    const ContactGeometryOf<T> g = sphere_sphere(ki, radius_i, kj, radius_j);
+    const Truth touching = g.overlap > T(0.0);
+    // a contact that begins takes a fresh state
+    const Truth was_touching = load<Truth>(slots_.touching, base, lanes);
+    const ContactStateOf<T> fresh = new_contact_state(g, settings_);
+    ContactStateOf<T> state;
+    state.tangential_displacement =
+        lanes::select(was_touching, load<T>(slots_.displacement, base, lanes), fresh.tangential_displacement);
+    state.impact_speed = lanes::select(was_touching, load<T>(slots_.impact_speed, base, lanes), fresh.impact_speed);
+    const ContactForcesOf<T> f = contact_forces(law, g, state, settings_);
+
+    // contacts that do not appear this step lose their history (SPEC 3); the rest of a slot that
+    // does not touch is not read
+    store(slots_.touching, base, lanes, touching);
+    store(slots_.displacement, base, lanes, lanes::select(touching, state.tangential_displacement, lanes::zero<T>()));
+    store(slots_.impact_speed, base, lanes, lanes::select(touching, state.impact_speed, T(0.0)));
+    store(slots_.normal, base, lanes, g.normal);
+    store(slots_.overlap, base, lanes, g.overlap);
+    store(slots_.normal_force, base, lanes, f.normal_force);
+    store(slots_.cohesion, base, lanes, f.cohesion);
+    store(slots_.tangential_force, base, lanes, f.tangential.force);
+    store(slots_.sliding, base, lanes, f.tangential.sliding);
+    for (int l = 0; l < lanes; ++l) {
+      SlotLoad& load = slot_loads_[base + l];
+      load.touching = touching[l];
+      if (!touching[l]) continue;
+      load.force_on_j = take(f.force_on_j, l);
+      load.torque_i = take(f.torque_i, l);
+      load.torque_j = take(f.torque_j, l);
+    }
+  }
+}
+
+// Whether slots [base, base + lanes) share one law.
+inline bool ParticleSystem::one_law(long base, int lanes) const {
+  const int* law = slots_.law.data() + base;
+  bool same = true;
+  for (int l = 1; l < lanes; ++l) same &= law[l] == law[0];
+  return same;
+}
+
+// The law of each lane: one law in every lane (equal spheres) is broadcast.
+template <class T>
+ContactCoefficientsOf<T> ParticleSystem::lane_coefficients(long base, int lanes) const {
+  constexpr int W = T::width;
+  ContactCoefficientsOf<T> law;
+  const ContactCoefficients& first = coefficients_[slots_.law[base]];
+  law.normal.elastic_exponent = first.normal.elastic_exponent;  // the model's: the same in every law
+  law.normal.damping_exponent = first.normal.damping_exponent;
+  law.normal.damping_divided_by_impact_speed = first.normal.damping_divided_by_impact_speed;
+  law.tangential.stiffness_exponent = first.tangential.stiffness_exponent;
+  law.tangential.damping_exponent = first.tangential.damping_exponent;
+  const bool one = one_law(base, lanes);
+  for (int l = 0; l < W; ++l) {
+    const ContactCoefficients& c = one ? first : coefficients_[slots_.law[base + std::min(l, lanes - 1)]];
+    if (one) {
+      law.normal.stiffness = c.normal.stiffness;
+      law.normal.damping = c.normal.damping;
+      law.tangential.stiffness = c.tangential.stiffness;
+      law.tangential.damping = c.tangential.damping;
+      law.friction = c.friction;
+      law.cohesion = c.cohesion;
+      break;
+    }
+    law.normal.stiffness.set(l, c.normal.stiffness);
+    law.normal.damping.set(l, c.normal.damping);
+    law.tangential.stiffness.set(l, c.tangential.stiffness);
+    law.tangential.damping.set(l, c.tangential.damping);
+    law.friction.set(l, c.friction);
+    law.cohesion.set(l, c.cohesion);
+  }
+  return law;
+}
+
+// The rolling and spinning pass of sphere pairs, as resistance_slot lane by lane.
+template <int W>
+__attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long last) {
+  using T = Pack<W>;
+  using Truth = TruthOf<T>;
+  using namespace pair_lanes;
+  const T dt(settings_.dt);
+  for (long chunk = first; chunk < last; ++chunk) {
+    const long base = chunk * W;
+    const int lanes = static_cast<int>(std::min<long>(W, pair_count_ - base));
+    const Truth touching = load<Truth>(slots_.touching, base, lanes);
+    if (!lanes::any(touching)) continue;
+    int copy_i[W], copy_j[W];
+    const int* body_i = lane_bodies(slots_.body_i, base, lanes, copy_i);
+    const int* body_j = lane_bodies(slots_.body_j, base, lanes, copy_j);
+    T rolling_friction, spinning_friction;  // one law in every lane is broadcast
+    const bool one = one_law(base, lanes);
+    for (int l = 0; l < (one ? 1 : W); ++l) {
+      const PairCoefficients& c = laws_[slots_.law[base + std::min(l, lanes - 1)]].coefficients;
+      if (one) {
+        rolling_friction = c.rolling_friction;
+        spinning_friction = c.spinning_friction;
+        break;
+      }
+      rolling_friction.set(l, c.rolling_friction);
+      spinning_friction.set(l, c.spinning_friction);
+    }
+    const Truth free_i = gather<T>(free_lanes_, body_i), free_j = gather<T>(free_lanes_, body_j);
+    const T radius_i = gather<T>(radius_, body_i), radius_j = gather<T>(radius_, body_j);
+    const T inverse_i = gather<T>(inverse_inertia_, body_i), inverse_j = gather<T>(inverse_inertia_, body_j);
+    const V3<T> spin_i = gather<T>(angular_velocity_, body_i), spin_j = gather<T>(angular_velocity_, body_j);
+    static_assert(sizeof(BodyLoad) == 6 * sizeof(double));
+    const double* torque = loads_.data()->torque.data();
+    const V3<T> torque_i = gather<T>(torque, 6, body_i), torque_j = gather<T>(torque, 6, body_j);
+    ContactGeometryOf<T> g;
+    g.normal = load<T>(slots_.normal, base, lanes);
+    g.overlap = load<T>(slots_.overlap, base, lanes);
+    g.radius_i = radius_i;
+    g.radius_j = radius_j;
+    const T normal_force = load<T>(slots_.normal_force, base, lanes);
+    const InverseInertiaOf<T> inverse{inverse_i, inverse_j};
+    // as resistance_slot's `predicted`: w + dt I^-1 T for a free body, w for the others
+    auto predicted = [&](const Truth& free, const V3<T>& spin, const T& inverse_inertia, const V3<T>& torque) {
+      return lanes::select(free, V3<T>(spin + dt * inverse_inertia * torque), spin);
+    };
+    // without a coefficient in any lane the torques are zero (the functions give zero lane by lane)
+    TorquePairOf<T> rolling, spinning;
+    if (lanes::any(rolling_friction > T(0.0)))
+      rolling = rolling_torque(g, predicted(free_i, spin_i, inverse_i, torque_i),
+                               predicted(free_j, spin_j, inverse_j, torque_j), rolling_friction, normal_force,
+                               inverse, settings_.dt);
+    if (lanes::any(spinning_friction > T(0.0)))
+      spinning = spinning_torque(g, predicted(free_i, spin_i, inverse_i, V3<T>(torque_i + rolling.on_i)),
+                                 predicted(free_j, spin_j, inverse_j, V3<T>(torque_j + rolling.on_j)),
+                                 spinning_friction, normal_force, inverse, settings_.dt);
+    for (int l = 0; l < lanes; ++l) {
+      if (!touching[l]) continue;
+      SlotResistance& r = slot_resistance_[base + l];
+      r.rolling = {take(rolling.on_i, l), take(rolling.on_j, l)};
+      r.spinning = {take(spinning.on_i, l), take(spinning.on_j, l)};
+    }
+  }
+}
+
+}  // namespace demcheck::solver
