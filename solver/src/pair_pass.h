@@ -94,6 +94,34 @@ void store(std::vector<double> (&field)[3], long base, int lanes, const V3<T>& x
   store(field[2], base, lanes, x.z);
 }
 
+// The exponents of the registry's models (normal.h, tangential.h) as constants of the pass: the
+// power functions then reduce to their square roots at compile time, and the pass holds no
+// std::pow call (around which every vector register would be spilled). A law whose exponents are
+// none of these runs with its own (LawExponents): the constants never decide a result, only speed.
+template <double elastic, double damping, bool divided, double spring, double dashpot>
+struct FixedExponents {
+  static bool match(const ContactCoefficients& c) {
+    return c.normal.elastic_exponent == elastic && c.normal.damping_exponent == damping &&
+           c.normal.damping_divided_by_impact_speed == divided && c.tangential.stiffness_exponent == spring &&
+           c.tangential.damping_exponent == dashpot;
+  }
+  template <class T>
+  static void apply(ContactCoefficientsOf<T>& law) {
+    law.normal.elastic_exponent = elastic;
+    law.normal.damping_exponent = damping;
+    law.normal.damping_divided_by_impact_speed = divided;
+    law.tangential.stiffness_exponent = spring;
+    law.tangential.damping_exponent = dashpot;
+  }
+};
+using HookeExponents = FixedExponents<1.0, 0.0, false, 0.0, 0.0>;
+using HertzExponents = FixedExponents<1.5, 0.25, false, 0.5, 0.25>;
+using FloresExponents = FixedExponents<1.5, 1.5, true, 0.5, 0.25>;
+struct LawExponents {
+  template <class T>
+  static void apply(ContactCoefficientsOf<T>&) {}
+};
+
 }  // namespace pair_lanes
 
 // The contact pass of sphere pairs, as contact_slot lane by lane.
@@ -102,6 +130,8 @@ __attribute__((flatten)) void ParticleSystem::pair_contacts(long first, long las
   using T = Pack<W>;
   using Truth = TruthOf<T>;
   using namespace pair_lanes;
+  if (first >= last) return;
+  auto run = [&]<class Exponents>(Exponents) {
   for (long chunk = first; chunk < last; ++chunk) {
     const long base = chunk * W;
     const int lanes = static_cast<int>(std::min<long>(W, pair_count_ - base));
@@ -112,8 +142,13 @@ __attribute__((flatten)) void ParticleSystem::pair_contacts(long first, long las
                                  gather<T>(angular_velocity_, body_i)};
     const BodyKinematicsOf<T> kj{gather<T>(position_, body_j), gather<T>(velocity_, body_j),
                                  gather<T>(angular_velocity_, body_j)};
-    const T radius_i = gather<T>(radius_, body_i), radius_j = gather<T>(radius_, body_j);
-    const ContactCoefficientsOf<T> law = lane_coefficients<T>(base, lanes);
+    // one law in every lane (equal spheres): the law's bodies and coefficients are broadcast
+    const bool one = one_law(base, lanes);
+    const LawBodies& bodies = law_bodies_[slots_.law[base]];
+    const T radius_i = one ? T(bodies.radius_i) : gather<T>(radius_, body_i);
+    const T radius_j = one ? T(bodies.radius_j) : gather<T>(radius_, body_j);
+    ContactCoefficientsOf<T> law = lane_coefficients<T>(base, lanes, one);
+    Exponents::apply(law);
 
     const ContactGeometryOf<T> g = sphere_sphere(ki, radius_i, kj, radius_j);
     const Truth touching = g.overlap > T(0.0);
@@ -137,15 +172,17 @@ __attribute__((flatten)) void ParticleSystem::pair_contacts(long first, long las
     store(slots_.cohesion, base, lanes, f.cohesion);
     store(slots_.tangential_force, base, lanes, f.tangential.force);
     store(slots_.sliding, base, lanes, f.tangential.sliding);
-    for (int l = 0; l < lanes; ++l) {
-      SlotLoad& load = slot_loads_[base + l];
-      load.touching = touching[l];
-      if (!touching[l]) continue;
-      load.force_on_j = take(f.force_on_j, l);
-      load.torque_i = take(f.torque_i, l);
-      load.torque_j = take(f.torque_j, l);
-    }
+    store(slots_.force_on_j, base, lanes, f.force_on_j);
+    store(slots_.torque_i, base, lanes, f.torque_i);
+    store(slots_.torque_j, base, lanes, f.torque_j);
   }
+  };
+  // every law of a run has its model's exponents (make_pair_law builds them all for settings.model)
+  const ContactCoefficients& law = coefficients_[slots_.law[first * W]];
+  if (HertzExponents::match(law)) run(HertzExponents{});
+  else if (HookeExponents::match(law)) run(HookeExponents{});
+  else if (FloresExponents::match(law)) run(FloresExponents{});
+  else run(LawExponents{});
 }
 
 // Whether slots [base, base + lanes) share one law.
@@ -158,7 +195,7 @@ inline bool ParticleSystem::one_law(long base, int lanes) const {
 
 // The law of each lane: one law in every lane (equal spheres) is broadcast.
 template <class T>
-ContactCoefficientsOf<T> ParticleSystem::lane_coefficients(long base, int lanes) const {
+ContactCoefficientsOf<T> ParticleSystem::lane_coefficients(long base, int lanes, bool one) const {
   constexpr int W = T::width;
   ContactCoefficientsOf<T> law;
   const ContactCoefficients& first = coefficients_[slots_.law[base]];
@@ -167,7 +204,6 @@ ContactCoefficientsOf<T> ParticleSystem::lane_coefficients(long base, int lanes)
   law.normal.damping_divided_by_impact_speed = first.normal.damping_divided_by_impact_speed;
   law.tangential.stiffness_exponent = first.tangential.stiffness_exponent;
   law.tangential.damping_exponent = first.tangential.damping_exponent;
-  const bool one = one_law(base, lanes);
   for (int l = 0; l < W; ++l) {
     const ContactCoefficients& c = one ? first : coefficients_[slots_.law[base + std::min(l, lanes - 1)]];
     if (one) {
@@ -216,9 +252,13 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
       rolling_friction.set(l, c.rolling_friction);
       spinning_friction.set(l, c.spinning_friction);
     }
-    const Truth free_i = gather<T>(free_lanes_, body_i), free_j = gather<T>(free_lanes_, body_j);
-    const T radius_i = gather<T>(radius_, body_i), radius_j = gather<T>(radius_, body_j);
-    const T inverse_i = gather<T>(inverse_inertia_, body_i), inverse_j = gather<T>(inverse_inertia_, body_j);
+    const LawBodies& bodies = law_bodies_[slots_.law[base]];
+    const Truth free_i = one ? Truth(bodies.free_i != 0) : gather<T>(free_lanes_, body_i);
+    const Truth free_j = one ? Truth(bodies.free_j != 0) : gather<T>(free_lanes_, body_j);
+    const T radius_i = one ? T(bodies.radius_i) : gather<T>(radius_, body_i);
+    const T radius_j = one ? T(bodies.radius_j) : gather<T>(radius_, body_j);
+    const T inverse_i = one ? T(bodies.inverse_inertia_i) : gather<T>(inverse_inertia_, body_i);
+    const T inverse_j = one ? T(bodies.inverse_inertia_j) : gather<T>(inverse_inertia_, body_j);
     const V3<T> spin_i = gather<T>(angular_velocity_, body_i), spin_j = gather<T>(angular_velocity_, body_j);
     static_assert(sizeof(BodyLoad) == 6 * sizeof(double));
     const double* torque = loads_.data()->torque.data();
@@ -244,12 +284,10 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
       spinning = spinning_torque(g, predicted(free_i, spin_i, inverse_i, V3<T>(torque_i + rolling.on_i)),
                                  predicted(free_j, spin_j, inverse_j, V3<T>(torque_j + rolling.on_j)),
                                  spinning_friction, normal_force, inverse, settings_.dt);
-    for (int l = 0; l < lanes; ++l) {
-      if (!touching[l]) continue;
-      SlotResistance& r = slot_resistance_[base + l];
-      r.rolling = {take(rolling.on_i, l), take(rolling.on_j, l)};
-      r.spinning = {take(spinning.on_i, l), take(spinning.on_j, l)};
-    }
+    store(slots_.rolling_i, base, lanes, rolling.on_i);
+    store(slots_.rolling_j, base, lanes, rolling.on_j);
+    store(slots_.spinning_i, base, lanes, spinning.on_i);
+    store(slots_.spinning_j, base, lanes, spinning.on_j);
   }
 }
 

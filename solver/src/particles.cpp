@@ -138,11 +138,10 @@ void ParticleSystem::Slots::resize(std::size_t n) {
   normal_force.assign(n, 0.0);
   cohesion.assign(n, 0.0);
   sliding.assign(n, 0);
-  for (int d = 0; d < 3; ++d) {
-    displacement[d].assign(n, 0.0);
-    normal[d].assign(n, 0.0);
-    tangential_force[d].assign(n, 0.0);
-  }
+  for (int d = 0; d < 3; ++d)
+    for (std::vector<double>* field : {displacement, normal, tangential_force, force_on_j, torque_i, torque_j, rolling_i,
+                                       rolling_j, spinning_i, spinning_j})
+      field[d].assign(n, 0.0);
 }
 
 namespace {
@@ -194,6 +193,8 @@ void ParticleSystem::rebuild() {
     if (found == law_of_classes_.end()) {
       laws_.push_back(make_pair_law(specs_[key.i], specs_[key.j], settings_));
       coefficients_.push_back(contact_coefficients(laws_.back()));
+      law_bodies_.push_back({radius_[key.i], radius_[key.j], inverse_inertia_[key.i], inverse_inertia_[key.j],
+                             free_lanes_[key.i], free_lanes_[key.j]});
       found = law_of_classes_.emplace(pair_class, static_cast<int>(laws_.size()) - 1).first;
     }
     next.law[at] = found->second;
@@ -201,8 +202,6 @@ void ParticleSystem::rebuild() {
   slots_ = std::move(next);
   key_order_ = std::move(order);
   pair_count_ = pairs;
-  slot_loads_.assign(count, SlotLoad{});  // touching set by the next pass
-  slot_resistance_.assign(count, SlotResistance{});
 
   // Each body's slots, in key order: the order System adds them to the body's load.
   const std::size_t n = specs_.size();
@@ -234,7 +233,6 @@ __attribute__((flatten)) void ParticleSystem::contact_slot(long k) {
                                       : sphere_sphere(ki, radius_[i], kj, radius_[j]);
   if (!(g.overlap > 0.0)) {  // contacts that do not appear this step lose their history (SPEC 3)
     slots_.touching[k] = 0;
-    slot_loads_[k].touching = false;
     put(slots_.displacement, k, Vec3::Zero());
     slots_.impact_speed[k] = 0.0;
     return;
@@ -251,11 +249,9 @@ __attribute__((flatten)) void ParticleSystem::contact_slot(long k) {
   slots_.cohesion[k] = f.cohesion;
   put(slots_.tangential_force, k, f.tangential.force);
   slots_.sliding[k] = f.tangential.sliding ? -1 : 0;
-  SlotLoad& load = slot_loads_[k];
-  load.touching = true;
-  load.force_on_j = f.force_on_j;
-  load.torque_i = f.torque_i;
-  load.torque_j = f.torque_j;
+  put(slots_.force_on_j, k, f.force_on_j);
+  put(slots_.torque_i, k, f.torque_i);
+  put(slots_.torque_j, k, f.torque_j);
 }
 
 template <class Pass>
@@ -303,20 +299,22 @@ __attribute__((flatten)) void ParticleSystem::resistance_slot(long k) {
   g.j_is_plate = plate_[j];
   const InverseInertia inverse{inverse_inertia_[i], inverse_inertia_[j]};
   const double normal_force = slots_.normal_force[k];
-  SlotResistance& r = slot_resistance_[k];
   // Without a coefficient the torques are zero (as rolling.h and spinning.h return): skip the
   // predicted angular velocities they would not read.
-  r.rolling = TorquePair{};
+  TorquePair rolling, spinning;
   if (pair.coefficients.rolling_friction > 0.0 && normal_force != 0.0)
-    r.rolling = rolling_torque(g, predicted(i, loads_[i].torque), predicted(j, loads_[j].torque),
-                               pair.coefficients.rolling_friction, normal_force, inverse, dt);
-  r.spinning = TorquePair{};
+    rolling = rolling_torque(g, predicted(i, loads_[i].torque), predicted(j, loads_[j].torque),
+                             pair.coefficients.rolling_friction, normal_force, inverse, dt);
   if (pair.coefficients.spinning_friction > 0.0 && normal_force != 0.0) {
-    const Vec3 torque_i = loads_[i].torque + r.rolling.on_i;
-    const Vec3 torque_j = loads_[j].torque + r.rolling.on_j;
-    r.spinning = spinning_torque(g, predicted(i, torque_i), predicted(j, torque_j),
-                                 pair.coefficients.spinning_friction, normal_force, inverse, dt);
+    const Vec3 torque_i = loads_[i].torque + rolling.on_i;
+    const Vec3 torque_j = loads_[j].torque + rolling.on_j;
+    spinning = spinning_torque(g, predicted(i, torque_i), predicted(j, torque_j),
+                               pair.coefficients.spinning_friction, normal_force, inverse, dt);
   }
+  put(slots_.rolling_i, k, rolling.on_i);
+  put(slots_.rolling_j, k, rolling.on_j);
+  put(slots_.spinning_i, k, spinning.on_i);
+  put(slots_.spinning_j, k, spinning.on_j);
 }
 
 void ParticleSystem::resistance_pass() {
@@ -341,41 +339,45 @@ void ParticleSystem::compute_forces() {
   // Each body: gravity, then its contacts in key order (System's order of additions), summed in
   // locals and stored once (a store to loads_ inside the loop would make the compiler reload every
   // array's address after it).
-  const SlotLoad* slot_loads = slot_loads_.data();
   const int* entries = body_slots_.data();
+  const std::int64_t* touching = slots_.touching.data();
+  // a body is a slot's i (entry even: -F on j, torque_i) or its j (odd: F, torque_j)
+  const double* const force[3] = {slots_.force_on_j[0].data(), slots_.force_on_j[1].data(),
+                                  slots_.force_on_j[2].data()};
+  const double* const torque_of[2][3] = {
+      {slots_.torque_i[0].data(), slots_.torque_i[1].data(), slots_.torque_i[2].data()},
+      {slots_.torque_j[0].data(), slots_.torque_j[1].data(), slots_.torque_j[2].data()}};
   detail::parallel_for(n, threads_, [&](long k) {
-    double force[3] = {0.0, 0.0, 0.0}, torque[3] = {0.0, 0.0, 0.0};
+    double sum[3] = {0.0, 0.0, 0.0}, torque[3] = {0.0, 0.0, 0.0};
     if (gravity_on && free_[k])
-      for (int d = 0; d < 3; ++d) force[d] += mass_[k] * settings_.gravity[d];
+      for (int d = 0; d < 3; ++d) sum[d] += mass_[k] * settings_.gravity[d];
     for (int at = body_start_[k], end = body_start_[k + 1]; at < end; ++at) {
       const int entry = entries[at];
-      const SlotLoad& s = slot_loads[entry >> 1];
-      if (!s.touching) continue;
-      if ((entry & 1) == 0) {
-        for (int d = 0; d < 3; ++d) force[d] -= s.force_on_j[d];
-        for (int d = 0; d < 3; ++d) torque[d] += s.torque_i[d];
-      } else {
-        for (int d = 0; d < 3; ++d) force[d] += s.force_on_j[d];
-        for (int d = 0; d < 3; ++d) torque[d] += s.torque_j[d];
-      }
+      const int slot = entry >> 1, side = entry & 1;
+      if (!touching[slot]) continue;
+      if (side == 0)
+        for (int d = 0; d < 3; ++d) sum[d] -= force[d][slot];
+      else
+        for (int d = 0; d < 3; ++d) sum[d] += force[d][slot];
+      for (int d = 0; d < 3; ++d) torque[d] += torque_of[side][d][slot];
     }
-    loads_[k] = {Vec3(force[0], force[1], force[2]), Vec3(torque[0], torque[1], torque[2])};
+    loads_[k] = {Vec3(sum[0], sum[1], sum[2]), Vec3(torque[0], torque[1], torque[2])};
   });
   resistance_pass();
-  const SlotResistance* resistance = slot_resistance_.data();
-  const std::int64_t* touching = slots_.touching.data();
+  const double* const rolling_of[2][3] = {
+      {slots_.rolling_i[0].data(), slots_.rolling_i[1].data(), slots_.rolling_i[2].data()},
+      {slots_.rolling_j[0].data(), slots_.rolling_j[1].data(), slots_.rolling_j[2].data()}};
+  const double* const spinning_of[2][3] = {
+      {slots_.spinning_i[0].data(), slots_.spinning_i[1].data(), slots_.spinning_i[2].data()},
+      {slots_.spinning_j[0].data(), slots_.spinning_j[1].data(), slots_.spinning_j[2].data()}};
   detail::parallel_for(n, threads_, [&](long k) {
     double torque[3] = {loads_[k].torque.x(), loads_[k].torque.y(), loads_[k].torque.z()};
     for (int at = body_start_[k], end = body_start_[k + 1]; at < end; ++at) {
       const int entry = entries[at];
-      const int slot = entry >> 1;
+      const int slot = entry >> 1, side = entry & 1;
       if (!touching[slot]) continue;
-      const SlotResistance& r = resistance[slot];
-      const bool is_i = (entry & 1) == 0;
-      const Vec3& rolling = is_i ? r.rolling.on_i : r.rolling.on_j;
-      const Vec3& spinning = is_i ? r.spinning.on_i : r.spinning.on_j;
-      for (int d = 0; d < 3; ++d) torque[d] += rolling[d];
-      for (int d = 0; d < 3; ++d) torque[d] += spinning[d];
+      for (int d = 0; d < 3; ++d) torque[d] += rolling_of[side][d][slot];
+      for (int d = 0; d < 3; ++d) torque[d] += spinning_of[side][d][slot];
     }
     loads_[k].torque = Vec3(torque[0], torque[1], torque[2]);
   });
@@ -408,8 +410,8 @@ std::vector<ContactRecord> ParticleSystem::contacts() const {
     r.normal_force = (slots_.normal_force[k] - slots_.cohesion[k]) * r.normal;
     r.cohesion_force = -slots_.cohesion[k] * r.normal;
     r.tangential_force = get(slots_.tangential_force, k);
-    r.rolling_torque = slot_resistance_[k].rolling.on_i;
-    r.spinning_torque = slot_resistance_[k].spinning.on_i;
+    r.rolling_torque = get(slots_.rolling_i, k);
+    r.spinning_torque = get(slots_.spinning_i, k);
     r.sliding = slots_.sliding[k] != 0;
     out.push_back(r);
   }

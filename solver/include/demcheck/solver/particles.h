@@ -88,17 +88,18 @@ class ParticleSystem {
     std::vector<double> cohesion;      // F_c, acting along -n on j
     std::vector<double> tangential_force[3];
     std::vector<std::int64_t> sliding;  // -1 or 0, as touching
+    // the contact's loads on the bodies, and its rolling and spinning torques (read while touching)
+    std::vector<double> force_on_j[3], torque_i[3], torque_j[3];
+    std::vector<double> rolling_i[3], rolling_j[3], spinning_i[3], spinning_j[3];
     std::size_t size() const { return key.size(); }
     void resize(std::size_t n);
   };
-  // What the per-body sums read of a slot, kept together so that a sum touches 80 bytes a contact.
-  struct SlotLoad {
-    Vec3 force_on_j = Vec3::Zero();
-    Vec3 torque_i = Vec3::Zero(), torque_j = Vec3::Zero();
-    bool touching = false;
-  };
-  struct SlotResistance {
-    TorquePair rolling, spinning;
+  // What a pair law's two bodies bring to the pair passes (each law is one pair of body classes, so
+  // these are the law's): broadcast when every lane has one law.
+  struct LawBodies {
+    double radius_i = 0.0, radius_j = 0.0;
+    double inverse_inertia_i = 0.0, inverse_inertia_j = 0.0;
+    std::int64_t free_i = 0, free_j = 0;  // lane masks
   };
 
   void rebuild();
@@ -114,7 +115,7 @@ class ParticleSystem {
   template <int W>
   void pair_resistance(long first, long last);
   template <class T>
-  ContactCoefficientsOf<T> lane_coefficients(long base, int lanes) const;
+  ContactCoefficientsOf<T> lane_coefficients(long base, int lanes, bool one_law) const;
   bool one_law(long base, int lanes) const;
   // Runs pass(first chunk, last chunk) over the sphere pairs in blocks of chunks, on the threads.
   template <class Pass>
@@ -134,13 +135,12 @@ class ParticleSystem {
   std::vector<Vec3> built_at_;  // positions at the last rebuild
   std::vector<PairLaw> laws_;
   std::vector<ContactCoefficients> coefficients_;  // laws_[k]'s, as the contact pipeline reads them
+  std::vector<LawBodies> law_bodies_;              // laws_[k]'s bodies
   std::vector<int> class_of_;                           // bodies equal in all a law depends on share a class
   std::map<std::pair<int, int>, int> law_of_classes_;   // (class i, class j) -> laws_ index
   Slots slots_;
   long pair_count_ = 0;              // slots [0, pair_count_) are sphere pairs
   std::vector<int> key_order_;       // every slot, in key order
-  std::vector<SlotLoad> slot_loads_;  // slots_[k]'s loads
-  std::vector<SlotResistance> slot_resistance_;
   std::vector<int> body_start_, body_slots_;  // per body, its slots in key order (slot * 2 + side)
   std::vector<BodyLoad> loads_;
   long steps_ = 0, rebuilds_ = 0;
