@@ -1,4 +1,4 @@
-// The sphere-pair contact pass, W pairs at a time: the lanes are gathered from the slots, the
+// The contact passes, W contacts at a time: the lanes are gathered from the slots, the
 // contact pipeline of contact.h runs once on Pack<W> (the same function the one-contact path runs on
 // double), and each lane's results are written back to its own slot. Included by one source file
 // per instruction set (pair_pass_sse2.cpp, _avx2.cpp, _avx512.cpp), each compiled for its own
@@ -124,17 +124,20 @@ struct LawExponents {
 
 }  // namespace pair_lanes
 
-// The contact pass of sphere pairs, as contact_slot lane by lane.
-template <int W>
+// The contact pass of sphere pairs (slots [0, pair_count_)) or of sphere-plate contacts (the rest),
+// as contact_slot lane by lane. Chunk c holds the part's slots [c W, c W + W).
+template <int W, bool plates>
 __attribute__((flatten)) void ParticleSystem::pair_contacts(long first, long last) {
   using T = Pack<W>;
   using Truth = TruthOf<T>;
   using namespace pair_lanes;
   if (first >= last) return;
+  const long offset = plates ? pair_count_ : 0;
+  const long end = plates ? static_cast<long>(slots_.size()) : pair_count_;
   auto run = [&]<class Exponents>(Exponents) {
   for (long chunk = first; chunk < last; ++chunk) {
-    const long base = chunk * W;
-    const int lanes = static_cast<int>(std::min<long>(W, pair_count_ - base));
+    const long base = offset + chunk * W;
+    const int lanes = static_cast<int>(std::min<long>(W, end - base));
     int copy_i[W], copy_j[W];
     const int* body_i = lane_bodies(slots_.body_i, base, lanes, copy_i);
     const int* body_j = lane_bodies(slots_.body_j, base, lanes, copy_j);
@@ -150,7 +153,9 @@ __attribute__((flatten)) void ParticleSystem::pair_contacts(long first, long las
     ContactCoefficientsOf<T> law = lane_coefficients<T>(base, lanes, one);
     Exponents::apply(law);
 
-    const ContactGeometryOf<T> g = sphere_sphere(ki, radius_i, kj, radius_j);
+    ContactGeometryOf<T> g;
+    if constexpr (plates) g = sphere_plate(ki, radius_i, kj, gather<T>(plate_normal_, body_j));
+    else g = sphere_sphere(ki, radius_i, kj, radius_j);
     const Truth touching = g.overlap > T(0.0);
     // a contact that begins takes a fresh state
     const Truth was_touching = load<Truth>(slots_.touching, base, lanes);
@@ -178,7 +183,7 @@ __attribute__((flatten)) void ParticleSystem::pair_contacts(long first, long las
   }
   };
   // every law of a run has its model's exponents (make_pair_law builds them all for settings.model)
-  const ContactCoefficients& law = coefficients_[slots_.law[first * W]];
+  const ContactCoefficients& law = coefficients_[slots_.law[offset + first * W]];
   if (HertzExponents::match(law)) run(HertzExponents{});
   else if (HookeExponents::match(law)) run(HookeExponents{});
   else if (FloresExponents::match(law)) run(FloresExponents{});
@@ -225,16 +230,19 @@ ContactCoefficientsOf<T> ParticleSystem::lane_coefficients(long base, int lanes,
   return law;
 }
 
-// The rolling and spinning pass of sphere pairs, as resistance_slot lane by lane.
-template <int W>
+// The rolling and spinning pass of sphere pairs or of sphere-plate contacts, as resistance_slot
+// lane by lane (a plate: r_j infinite, no lever).
+template <int W, bool plates>
 __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long last) {
   using T = Pack<W>;
   using Truth = TruthOf<T>;
   using namespace pair_lanes;
   const T dt(settings_.dt);
+  const long offset = plates ? pair_count_ : 0;
+  const long end = plates ? static_cast<long>(slots_.size()) : pair_count_;
   for (long chunk = first; chunk < last; ++chunk) {
-    const long base = chunk * W;
-    const int lanes = static_cast<int>(std::min<long>(W, pair_count_ - base));
+    const long base = offset + chunk * W;
+    const int lanes = static_cast<int>(std::min<long>(W, end - base));
     const Truth touching = load<Truth>(slots_.touching, base, lanes);
     if (!lanes::any(touching)) continue;
     int copy_i[W], copy_j[W];
@@ -267,7 +275,8 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
     g.normal = load<T>(slots_.normal, base, lanes);
     g.overlap = load<T>(slots_.overlap, base, lanes);
     g.radius_i = radius_i;
-    g.radius_j = radius_j;
+    g.radius_j = plates ? T(kInfinity) : radius_j;
+    g.j_is_plate = plates;
     const T normal_force = load<T>(slots_.normal_force, base, lanes);
     const InverseInertiaOf<T> inverse{inverse_i, inverse_j};
     // as resistance_slot's `predicted`: w + dt I^-1 T for a free body, w for the others

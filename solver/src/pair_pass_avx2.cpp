@@ -1,7 +1,9 @@
-// The sphere-pair passes at 4 lanes, compiled for AVX2 (CMakeLists.txt sets the target flags).
+// The contact passes at 4 lanes, compiled for AVX2 (CMakeLists.txt sets the target flags).
 #include "pair_pass.h"
 
 namespace demcheck::solver {
-template void ParticleSystem::pair_contacts<4>(long first, long last);
-template void ParticleSystem::pair_resistance<4>(long first, long last);
+template void ParticleSystem::pair_contacts<4, false>(long first, long last);
+template void ParticleSystem::pair_contacts<4, true>(long first, long last);
+template void ParticleSystem::pair_resistance<4, false>(long first, long last);
+template void ParticleSystem::pair_resistance<4, true>(long first, long last);
 }  // namespace demcheck::solver

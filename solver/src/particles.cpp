@@ -255,27 +255,36 @@ __attribute__((flatten)) void ParticleSystem::contact_slot(long k) {
 }
 
 template <class Pass>
-void ParticleSystem::over_pair_chunks(Pass&& pass) {
+void ParticleSystem::over_chunks(long count, Pass&& pass) {
   constexpr long kChunksPerBlock = 16;  // a thread takes runs of neighbouring slots
-  const long chunks = (pair_count_ + lanes_ - 1) / lanes_;
+  const long chunks = (count + lanes_ - 1) / lanes_;
   const long blocks = (chunks + kChunksPerBlock - 1) / kChunksPerBlock;
-  detail::parallel_blocks(blocks, pair_count_, threads_, [&](long b) {
+  detail::parallel_blocks(blocks, count, threads_, [&](long b) {
     const long first = b * kChunksPerBlock;
     pass(first, std::min(chunks, first + kChunksPerBlock));
   });
 }
 
-// The plate contacts one at a time, the sphere pairs `lanes_` at a time (pair_pass.h).
+// The sphere pairs and then the plate contacts `lanes_` at a time (pair_pass.h), or every slot one
+// at a time.
 void ParticleSystem::contact_pass() {
   const long count = static_cast<long>(slots_.size());
-  const long first = lanes_ == 1 ? 0 : pair_count_;
-  detail::parallel_for(count - first, threads_, [&](long k) { contact_slot(first + k); });
-  if (lanes_ == 1) return;
-  over_pair_chunks([&](long a, long b) {
+  if (lanes_ == 1) {
+    detail::parallel_for(count, threads_, [&](long k) { contact_slot(k); });
+    return;
+  }
+  over_chunks(pair_count_, [&](long a, long b) {
     switch (lanes_) {
-      case 8: pair_contacts<8>(a, b); break;
-      case 4: pair_contacts<4>(a, b); break;
-      default: pair_contacts<2>(a, b); break;
+      case 8: pair_contacts<8, false>(a, b); break;
+      case 4: pair_contacts<4, false>(a, b); break;
+      default: pair_contacts<2, false>(a, b); break;
+    }
+  });
+  over_chunks(count - pair_count_, [&](long a, long b) {
+    switch (lanes_) {
+      case 8: pair_contacts<8, true>(a, b); break;
+      case 4: pair_contacts<4, true>(a, b); break;
+      default: pair_contacts<2, true>(a, b); break;
     }
   });
 }
@@ -319,14 +328,22 @@ __attribute__((flatten)) void ParticleSystem::resistance_slot(long k) {
 
 void ParticleSystem::resistance_pass() {
   const long count = static_cast<long>(slots_.size());
-  const long first = lanes_ == 1 ? 0 : pair_count_;
-  detail::parallel_for(count - first, threads_, [&](long k) { resistance_slot(first + k); });
-  if (lanes_ == 1) return;
-  over_pair_chunks([&](long a, long b) {
+  if (lanes_ == 1) {
+    detail::parallel_for(count, threads_, [&](long k) { resistance_slot(k); });
+    return;
+  }
+  over_chunks(pair_count_, [&](long a, long b) {
     switch (lanes_) {
-      case 8: pair_resistance<8>(a, b); break;
-      case 4: pair_resistance<4>(a, b); break;
-      default: pair_resistance<2>(a, b); break;
+      case 8: pair_resistance<8, false>(a, b); break;
+      case 4: pair_resistance<4, false>(a, b); break;
+      default: pair_resistance<2, false>(a, b); break;
+    }
+  });
+  over_chunks(count - pair_count_, [&](long a, long b) {
+    switch (lanes_) {
+      case 8: pair_resistance<8, true>(a, b); break;
+      case 4: pair_resistance<4, true>(a, b); break;
+      default: pair_resistance<2, true>(a, b); break;
     }
   });
 }

@@ -70,15 +70,16 @@ ContactGeometryOf<T> sphere_sphere(const BodyKinematicsOf<T>& i, std::type_ident
 
 // Sphere i against plate j (point p, outward unit normal m): delta_n = r_i - (x_i - p) . m,
 // n = -m (from the sphere into the plate). The plate's arm is measured from the plate's point p.
-inline ContactGeometry sphere_plate(const BodyKinematics& i, double radius_i, const BodyKinematics& plate,
-                                    const Vec3& plate_normal) {
-  ContactGeometry g;
+template <class T>
+ContactGeometryOf<T> sphere_plate(const BodyKinematicsOf<T>& i, std::type_identity_t<T> radius_i,
+                                  const BodyKinematicsOf<T>& plate, const Vec3Of<T>& plate_normal) {
+  ContactGeometryOf<T> g;
   g.normal = -plate_normal;
-  g.overlap = radius_i - lanes::dot(i.position - plate.position, plate_normal);
+  g.overlap = radius_i - lanes::dot(Vec3Of<T>(i.position - plate.position), plate_normal);
   g.arm_i = radius_i * g.normal;
-  g.arm_j = (i.position + g.arm_i) - plate.position;
+  g.arm_j = Vec3Of<T>(i.position + g.arm_i) - plate.position;
   g.radius_i = radius_i;
-  g.radius_j = std::numeric_limits<double>::infinity();
+  g.radius_j = T(std::numeric_limits<double>::infinity());
   g.j_is_plate = true;
   set_relative_velocity(g, i, plate);
   return g;

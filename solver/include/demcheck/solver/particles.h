@@ -108,18 +108,18 @@ class ParticleSystem {
   void resistance_pass();
   void contact_slot(long k);     // one slot, one lane
   void resistance_slot(long k);  // one slot, one lane
-  // The sphere pairs [first * W, last * W) (slots 0 .. pair_count_), W at a time (pair_pass.h, one
-  // instantiation per instruction set).
-  template <int W>
+  // Chunks [first, last) of W contacts of the sphere pairs (slots 0 .. pair_count_) or of the
+  // sphere-plate contacts (the rest) (pair_pass.h, one instantiation per instruction set).
+  template <int W, bool plates>
   void pair_contacts(long first, long last);
-  template <int W>
+  template <int W, bool plates>
   void pair_resistance(long first, long last);
   template <class T>
   ContactCoefficientsOf<T> lane_coefficients(long base, int lanes, bool one_law) const;
   bool one_law(long base, int lanes) const;
-  // Runs pass(first chunk, last chunk) over the sphere pairs in blocks of chunks, on the threads.
+  // Runs pass(first chunk, last chunk) over the chunks of `count` slots in blocks, on the threads.
   template <class Pass>
-  void over_pair_chunks(Pass&& pass);
+  void over_chunks(long count, Pass&& pass);
 
   std::vector<Body> specs_;  // as given: shape, motion, material, size; the state is in the arrays
   Settings settings_;
