@@ -267,10 +267,6 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
     const T radius_j = one ? T(bodies.radius_j) : gather<T>(radius_, body_j);
     const T inverse_i = one ? T(bodies.inverse_inertia_i) : gather<T>(inverse_inertia_, body_i);
     const T inverse_j = one ? T(bodies.inverse_inertia_j) : gather<T>(inverse_inertia_, body_j);
-    const V3<T> spin_i = gather<T>(angular_velocity_, body_i), spin_j = gather<T>(angular_velocity_, body_j);
-    static_assert(sizeof(BodyLoad) == 6 * sizeof(double));
-    const double* torque = loads_.data()->torque.data();
-    const V3<T> torque_i = gather<T>(torque, 6, body_i), torque_j = gather<T>(torque, 6, body_j);
     ContactGeometryOf<T> g;
     g.normal = load<T>(slots_.normal, base, lanes);
     g.overlap = load<T>(slots_.overlap, base, lanes);
@@ -279,20 +275,22 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
     g.j_is_plate = plates;
     const T normal_force = load<T>(slots_.normal_force, base, lanes);
     const InverseInertiaOf<T> inverse{inverse_i, inverse_j};
-    // as resistance_slot's `predicted`: w + dt I^-1 T for a free body, w for the others
-    auto predicted = [&](const Truth& free, const V3<T>& spin, const T& inverse_inertia, const V3<T>& torque) {
-      return lanes::select(free, V3<T>(spin + dt * inverse_inertia * torque), spin);
-    };
     // without a coefficient in any lane the torques are zero (the functions give zero lane by lane)
     TorquePairOf<T> rolling, spinning;
     if (lanes::any(rolling_friction > T(0.0)))
-      rolling = rolling_torque(g, predicted(free_i, spin_i, inverse_i, torque_i),
-                               predicted(free_j, spin_j, inverse_j, torque_j), rolling_friction, normal_force,
-                               inverse, settings_.dt);
-    if (lanes::any(spinning_friction > T(0.0)))
-      spinning = spinning_torque(g, predicted(free_i, spin_i, inverse_i, V3<T>(torque_i + rolling.on_i)),
-                                 predicted(free_j, spin_j, inverse_j, V3<T>(torque_j + rolling.on_j)),
-                                 spinning_friction, normal_force, inverse, settings_.dt);
+      rolling = rolling_torque(g, gather<T>(predicted_spin_, body_i), gather<T>(predicted_spin_, body_j),
+                               rolling_friction, normal_force, inverse, settings_.dt);
+    if (lanes::any(spinning_friction > T(0.0))) {
+      // against the angular velocities under every load but this contact's spinning torque
+      const V3<T> spin_i = gather<T>(angular_velocity_, body_i), spin_j = gather<T>(angular_velocity_, body_j);
+      static_assert(sizeof(BodyLoad) == 6 * sizeof(double));
+      const double* torque = loads_.data()->torque.data();
+      const V3<T> torque_i = gather<T>(torque, 6, body_i), torque_j = gather<T>(torque, 6, body_j);
+      spinning = spinning_torque(
+          g, predicted_angular_velocity<T>(free_i, spin_i, inverse_i, V3<T>(torque_i + rolling.on_i), settings_.dt),
+          predicted_angular_velocity<T>(free_j, spin_j, inverse_j, V3<T>(torque_j + rolling.on_j), settings_.dt),
+          spinning_friction, normal_force, inverse, settings_.dt);
+    }
     store(slots_.rolling_i, base, lanes, rolling.on_i);
     store(slots_.rolling_j, base, lanes, rolling.on_j);
     store(slots_.spinning_i, base, lanes, spinning.on_i);

@@ -64,6 +64,7 @@ ParticleSystem::ParticleSystem(std::vector<Body> bodies, Settings settings, Part
   free_lanes_.resize(n, 0);
   plate_.resize(n, 0);
   loads_.resize(n);
+  predicted_spin_.resize(n, Vec3::Zero());
   double smallest = kInfinity;
   for (std::size_t k = 0; k < n; ++k) {
     Body& b = specs_[k];
@@ -294,9 +295,8 @@ void ParticleSystem::contact_pass() {
 __attribute__((flatten)) void ParticleSystem::resistance_slot(long k) {
   if (!slots_.touching[k]) return;
   const double dt = settings_.dt;
-  auto predicted = [&](int body, const Vec3& torque) -> Vec3 {
-    if (!free_[body]) return angular_velocity_[body];
-    return angular_velocity_[body] + dt * inverse_inertia_[body] * torque;
+  auto predicted = [&](int body, const Vec3& torque) {
+    return predicted_angular_velocity<double>(free_[body], angular_velocity_[body], inverse_inertia_[body], torque, dt);
   };
   const int i = slots_.key[k].i, j = slots_.key[k].j;
   const PairLaw& pair = laws_[slots_.law[k]];
@@ -312,8 +312,8 @@ __attribute__((flatten)) void ParticleSystem::resistance_slot(long k) {
   // predicted angular velocities they would not read.
   TorquePair rolling, spinning;
   if (pair.coefficients.rolling_friction > 0.0 && normal_force != 0.0)
-    rolling = rolling_torque(g, predicted(i, loads_[i].torque), predicted(j, loads_[j].torque),
-                             pair.coefficients.rolling_friction, normal_force, inverse, dt);
+    rolling = rolling_torque(g, predicted_spin_[i], predicted_spin_[j], pair.coefficients.rolling_friction,
+                             normal_force, inverse, dt);
   if (pair.coefficients.spinning_friction > 0.0 && normal_force != 0.0) {
     const Vec3 torque_i = loads_[i].torque + rolling.on_i;
     const Vec3 torque_j = loads_[j].torque + rolling.on_j;
@@ -358,45 +358,54 @@ void ParticleSystem::compute_forces() {
   // array's address after it).
   const int* entries = body_slots_.data();
   const std::int64_t* touching = slots_.touching.data();
+  const double dt = settings_.dt;
   // a body is a slot's i (entry even: -F on j, torque_i) or its j (odd: F, torque_j)
-  const double* const force[3] = {slots_.force_on_j[0].data(), slots_.force_on_j[1].data(),
-                                  slots_.force_on_j[2].data()};
-  const double* const torque_of[2][3] = {
-      {slots_.torque_i[0].data(), slots_.torque_i[1].data(), slots_.torque_i[2].data()},
-      {slots_.torque_j[0].data(), slots_.torque_j[1].data(), slots_.torque_j[2].data()}};
+  const double *fx = slots_.force_on_j[0].data(), *fy = slots_.force_on_j[1].data(), *fz = slots_.force_on_j[2].data();
+  const double *tix = slots_.torque_i[0].data(), *tiy = slots_.torque_i[1].data(), *tiz = slots_.torque_i[2].data();
+  const double *tjx = slots_.torque_j[0].data(), *tjy = slots_.torque_j[1].data(), *tjz = slots_.torque_j[2].data();
   detail::parallel_for(n, threads_, [&](long k) {
-    double sum[3] = {0.0, 0.0, 0.0}, torque[3] = {0.0, 0.0, 0.0};
+    double sum[3] = {0.0, 0.0, 0.0};
     if (gravity_on && free_[k])
       for (int d = 0; d < 3; ++d) sum[d] += mass_[k] * settings_.gravity[d];
+    double x = sum[0], y = sum[1], z = sum[2], tx = 0.0, ty = 0.0, tz = 0.0;
     for (int at = body_start_[k], end = body_start_[k + 1]; at < end; ++at) {
       const int entry = entries[at];
-      const int slot = entry >> 1, side = entry & 1;
+      const int slot = entry >> 1;
       if (!touching[slot]) continue;
-      if (side == 0)
-        for (int d = 0; d < 3; ++d) sum[d] -= force[d][slot];
-      else
-        for (int d = 0; d < 3; ++d) sum[d] += force[d][slot];
-      for (int d = 0; d < 3; ++d) torque[d] += torque_of[side][d][slot];
+      if ((entry & 1) == 0) {
+        x -= fx[slot], y -= fy[slot], z -= fz[slot];
+        tx += tix[slot], ty += tiy[slot], tz += tiz[slot];
+      } else {
+        x += fx[slot], y += fy[slot], z += fz[slot];
+        tx += tjx[slot], ty += tjy[slot], tz += tjz[slot];
+      }
     }
-    loads_[k] = {Vec3(sum[0], sum[1], sum[2]), Vec3(torque[0], torque[1], torque[2])};
+    loads_[k] = {Vec3(x, y, z), Vec3(tx, ty, tz)};
+    predicted_spin_[k] =
+        predicted_angular_velocity<double>(free_[k], angular_velocity_[k], inverse_inertia_[k], loads_[k].torque, dt);
   });
   resistance_pass();
-  const double* const rolling_of[2][3] = {
-      {slots_.rolling_i[0].data(), slots_.rolling_i[1].data(), slots_.rolling_i[2].data()},
-      {slots_.rolling_j[0].data(), slots_.rolling_j[1].data(), slots_.rolling_j[2].data()}};
-  const double* const spinning_of[2][3] = {
-      {slots_.spinning_i[0].data(), slots_.spinning_i[1].data(), slots_.spinning_i[2].data()},
-      {slots_.spinning_j[0].data(), slots_.spinning_j[1].data(), slots_.spinning_j[2].data()}};
+  const double *rix = slots_.rolling_i[0].data(), *riy = slots_.rolling_i[1].data(), *riz = slots_.rolling_i[2].data();
+  const double *rjx = slots_.rolling_j[0].data(), *rjy = slots_.rolling_j[1].data(), *rjz = slots_.rolling_j[2].data();
+  const double *six = slots_.spinning_i[0].data(), *siy = slots_.spinning_i[1].data(),
+               *siz = slots_.spinning_i[2].data();
+  const double *sjx = slots_.spinning_j[0].data(), *sjy = slots_.spinning_j[1].data(),
+               *sjz = slots_.spinning_j[2].data();
   detail::parallel_for(n, threads_, [&](long k) {
-    double torque[3] = {loads_[k].torque.x(), loads_[k].torque.y(), loads_[k].torque.z()};
+    double x = loads_[k].torque.x(), y = loads_[k].torque.y(), z = loads_[k].torque.z();
     for (int at = body_start_[k], end = body_start_[k + 1]; at < end; ++at) {
       const int entry = entries[at];
-      const int slot = entry >> 1, side = entry & 1;
+      const int slot = entry >> 1;
       if (!touching[slot]) continue;
-      for (int d = 0; d < 3; ++d) torque[d] += rolling_of[side][d][slot];
-      for (int d = 0; d < 3; ++d) torque[d] += spinning_of[side][d][slot];
+      if ((entry & 1) == 0) {
+        x += rix[slot], y += riy[slot], z += riz[slot];
+        x += six[slot], y += siy[slot], z += siz[slot];
+      } else {
+        x += rjx[slot], y += rjy[slot], z += rjz[slot];
+        x += sjx[slot], y += sjy[slot], z += sjz[slot];
+      }
     }
-    loads_[k].torque = Vec3(torque[0], torque[1], torque[2]);
+    loads_[k].torque = Vec3(x, y, z);
   });
 }
 

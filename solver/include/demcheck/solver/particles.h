@@ -143,6 +143,7 @@ class ParticleSystem {
   std::vector<int> key_order_;       // every slot, in key order
   std::vector<int> body_start_, body_slots_;  // per body, its slots in key order (slot * 2 + side)
   std::vector<BodyLoad> loads_;
+  std::vector<Vec3> predicted_spin_;  // each body's angular velocity at the step's end under loads_ (rolling.h)
   long steps_ = 0, rebuilds_ = 0;
   double time_ = 0.0;
 };

@@ -24,6 +24,15 @@ struct TorquePairOf {
 };
 using TorquePair = TorquePairOf<double>;
 
+// The angular velocity a sphere reaches at the end of the step under `torque` (semi-implicit Euler,
+// I dw/dt = T): w + dt I^-1 T; a body that does not respond to forces keeps w. The guards below
+// take their angular velocities from here.
+template <class T>
+Vec3Of<T> predicted_angular_velocity(TruthOf<T> responds, const Vec3Of<T>& angular_velocity,
+                                     std::type_identity_t<T> inverse_inertia, const Vec3Of<T>& torque, double dt) {
+  return lanes::select(responds, Vec3Of<T>(angular_velocity + T(dt) * inverse_inertia * torque), angular_velocity);
+}
+
 // v_rot = r_i (w_i x n) - r_j (w_j x n). M_r = mu_r r |F_n| against the relative rolling:
 // on i, -mu_r r_i |F_n| u; on j, +mu_r r_j |F_n| u, with u = n x v_rot / |v_rot| (P-eq chrono_roll).
 // A plate (r_j infinite) takes no torque.
