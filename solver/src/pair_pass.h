@@ -177,9 +177,11 @@ __attribute__((flatten)) void ParticleSystem::pair_contacts(long first, long las
     store(slots_.cohesion, base, lanes, f.cohesion);
     store(slots_.tangential_force, base, lanes, f.tangential.force);
     store(slots_.sliding, base, lanes, f.tangential.sliding);
-    store(slots_.force_on_j, base, lanes, f.force_on_j);
-    store(slots_.torque_i, base, lanes, f.torque_i);
-    store(slots_.torque_j, base, lanes, f.torque_j);
+    // +0 where the lane does not touch: the per-body sums add every slot (particles.cpp)
+    const V3<T> none = lanes::zero<T>();
+    store(slots_.force_on_j, base, lanes, lanes::select(touching, f.force_on_j, none));
+    store(slots_.torque_i, base, lanes, lanes::select(touching, f.torque_i, none));
+    store(slots_.torque_j, base, lanes, lanes::select(touching, f.torque_j, none));
   }
   };
   // every law of a run has its model's exponents (make_pair_law builds them all for settings.model)
@@ -244,7 +246,11 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
     const long base = offset + chunk * W;
     const int lanes = static_cast<int>(std::min<long>(W, end - base));
     const Truth touching = load<Truth>(slots_.touching, base, lanes);
-    if (!lanes::any(touching)) continue;
+    if (!lanes::any(touching)) {  // +0 torques (particles.cpp)
+      for (auto* field : {&slots_.rolling_i, &slots_.rolling_j, &slots_.spinning_i, &slots_.spinning_j})
+        store(*field, base, lanes, lanes::zero<T>());
+      continue;
+    }
     int copy_i[W], copy_j[W];
     const int* body_i = lane_bodies(slots_.body_i, base, lanes, copy_i);
     const int* body_j = lane_bodies(slots_.body_j, base, lanes, copy_j);
@@ -291,10 +297,11 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
           predicted_angular_velocity<T>(free_j, spin_j, inverse_j, V3<T>(torque_j + rolling.on_j), settings_.dt),
           spinning_friction, normal_force, inverse, settings_.dt);
     }
-    store(slots_.rolling_i, base, lanes, rolling.on_i);
-    store(slots_.rolling_j, base, lanes, rolling.on_j);
-    store(slots_.spinning_i, base, lanes, spinning.on_i);
-    store(slots_.spinning_j, base, lanes, spinning.on_j);
+    const V3<T> none = lanes::zero<T>();  // +0 where the lane does not touch (particles.cpp)
+    store(slots_.rolling_i, base, lanes, lanes::select(touching, rolling.on_i, none));
+    store(slots_.rolling_j, base, lanes, lanes::select(touching, rolling.on_j, none));
+    store(slots_.spinning_i, base, lanes, lanes::select(touching, spinning.on_i, none));
+    store(slots_.spinning_j, base, lanes, lanes::select(touching, spinning.on_j, none));
   }
 }
 

@@ -236,6 +236,7 @@ __attribute__((flatten)) void ParticleSystem::contact_slot(long k) {
     slots_.touching[k] = 0;
     put(slots_.displacement, k, Vec3::Zero());
     slots_.impact_speed[k] = 0.0;
+    for (auto* field : {&slots_.force_on_j, &slots_.torque_i, &slots_.torque_j}) put(*field, k, Vec3::Zero());
     return;
   }
   ContactState state = slots_.touching[k] ? ContactState{get(slots_.displacement, k), slots_.impact_speed[k]}
@@ -293,7 +294,11 @@ void ParticleSystem::contact_pass() {
 // Rolling and spinning of one touching contact against the angular velocities the bodies would
 // reach under every contact load (see the header for how this differs from System).
 __attribute__((flatten)) void ParticleSystem::resistance_slot(long k) {
-  if (!slots_.touching[k]) return;
+  if (!slots_.touching[k]) {
+    for (auto* field : {&slots_.rolling_i, &slots_.rolling_j, &slots_.spinning_i, &slots_.spinning_j})
+      put(*field, k, Vec3::Zero());
+    return;
+  }
   const double dt = settings_.dt;
   auto predicted = [&](int body, const Vec3& torque) {
     return predicted_angular_velocity<double>(free_[body], angular_velocity_[body], inverse_inertia_[body], torque, dt);
@@ -355,9 +360,11 @@ void ParticleSystem::compute_forces() {
   const bool gravity_on = time_ >= settings_.gravity_start;
   // Each body: gravity, then its contacts in key order (System's order of additions), summed in
   // locals and stored once (a store to loads_ inside the loop would make the compiler reload every
-  // array's address after it).
+  // array's address after it). A slot that does not touch holds +0 loads and torques, and adding
+  // them is adding nothing, to the bit: a sum that starts at +0 never becomes -0 in round-to-nearest
+  // (x + y is -0 only when both are -0), and s + (+0) = s - (+0) = s for every other s. So the sums
+  // need not ask which slots touch, and equal System's, which adds the touching contacts only.
   const int* entries = body_slots_.data();
-  const std::int64_t* touching = slots_.touching.data();
   const double dt = settings_.dt;
   // a body is a slot's i (entry even: -F on j, torque_i) or its j (odd: F, torque_j)
   const double *fx = slots_.force_on_j[0].data(), *fy = slots_.force_on_j[1].data(), *fz = slots_.force_on_j[2].data();
@@ -371,7 +378,6 @@ void ParticleSystem::compute_forces() {
     for (int at = body_start_[k], end = body_start_[k + 1]; at < end; ++at) {
       const int entry = entries[at];
       const int slot = entry >> 1;
-      if (!touching[slot]) continue;
       if ((entry & 1) == 0) {
         x -= fx[slot], y -= fy[slot], z -= fz[slot];
         tx += tix[slot], ty += tiy[slot], tz += tiz[slot];
@@ -396,7 +402,6 @@ void ParticleSystem::compute_forces() {
     for (int at = body_start_[k], end = body_start_[k + 1]; at < end; ++at) {
       const int entry = entries[at];
       const int slot = entry >> 1;
-      if (!touching[slot]) continue;
       if ((entry & 1) == 0) {
         x += rix[slot], y += riy[slot], z += riz[slot];
         x += six[slot], y += siy[slot], z += siz[slot];
