@@ -14,6 +14,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 
 #include "bench_deck.h"
 #include "demcheck/harness/commands.h"
@@ -235,6 +236,30 @@ int bench_command(const BenchOptions& options) {
                                  identical ? "bit-identical to" : "DIFFER from");
         ok = ok && identical;
       }
+  // The machine's own ceiling for a 2-core speed-up: two independent 1-thread runs of the deck at
+  // once (no shared data, no synchronisation). Where they reach less than 2x one run's throughput
+  // together, the cores share something (a physical core's two hyperthreads, caches, memory).
+  if (const Measured* one = find("solver", 1); one && std::find(options.threads.begin(), options.threads.end(), 2) !=
+                                                       options.threads.end()) {
+    Measured both;
+    for (int round = 0; round < options.repeat; ++round) {
+      Measured a, b;
+      std::thread other([&] { b = run_solver_bench(deck, 1, options.lanes); });
+      a = run_solver_bench(deck, 1, options.lanes);
+      other.join();
+      if (a.particle_steps_per_s + b.particle_steps_per_s > both.particle_steps_per_s) {
+        both = a;
+        both.code = "solver_two_runs_at_once";
+        both.threads = 2;
+        both.particle_steps_per_s = a.particle_steps_per_s + b.particle_steps_per_s;
+        both.log = "two independent 1-thread runs side by side: their summed throughput";
+      }
+    }
+    all.push_back(both);
+    std::cout << fmt::format("machine: two independent 1-thread solver runs at once reach {:.2f}x one run's "
+                             "throughput (the ceiling of a 2-core speed-up on this machine)\n",
+                             both.particle_steps_per_s / one->particle_steps_per_s);
+  }
   if (const Measured* s = find("solver", 1); s && find("lammps", 1)) ok = same_physics(*s, *find("lammps", 1)) && ok;
   for (const Measured& m : all) ok = ok && (m.status == "ok" || m.status == "unavailable");
 
