@@ -174,7 +174,6 @@ __attribute__((flatten)) void ParticleSystem::pair_contacts(long first, long las
     store(slots_.normal, base, lanes, g.normal);
     store(slots_.overlap, base, lanes, g.overlap);
     store(slots_.normal_force, base, lanes, f.normal_force);
-    store(slots_.cohesion, base, lanes, f.cohesion);
     store(slots_.tangential_force, base, lanes, f.tangential.force);
     store(slots_.sliding, base, lanes, f.tangential.sliding);
     // +0 where the lane does not touch: the per-body sums add every slot (particles.cpp)
@@ -248,7 +247,8 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
     const Truth touching = load<Truth>(slots_.touching, base, lanes);
     if (!lanes::any(touching)) {  // +0 torques (particles.cpp)
       for (auto* field : {&slots_.rolling_i, &slots_.rolling_j, &slots_.spinning_i, &slots_.spinning_j})
-        store(*field, base, lanes, lanes::zero<T>());
+        if (spins_ || (field != &slots_.spinning_i && field != &slots_.spinning_j))
+          store(*field, base, lanes, lanes::zero<T>());
       continue;
     }
     int copy_i[W], copy_j[W];
@@ -300,6 +300,7 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
     const V3<T> none = lanes::zero<T>();  // +0 where the lane does not touch (particles.cpp)
     store(slots_.rolling_i, base, lanes, lanes::select(touching, rolling.on_i, none));
     store(slots_.rolling_j, base, lanes, lanes::select(touching, rolling.on_j, none));
+    if (!spins_) continue;  // the spinning fields stay +0
     store(slots_.spinning_i, base, lanes, lanes::select(touching, spinning.on_i, none));
     store(slots_.spinning_j, base, lanes, lanes::select(touching, spinning.on_j, none));
   }

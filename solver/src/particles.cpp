@@ -137,7 +137,6 @@ void ParticleSystem::Slots::resize(std::size_t n) {
   impact_speed.assign(n, 0.0);
   overlap.assign(n, 0.0);
   normal_force.assign(n, 0.0);
-  cohesion.assign(n, 0.0);
   sliding.assign(n, 0);
   for (int d = 0; d < 3; ++d)
     for (std::vector<double>* field : {displacement, normal, tangential_force, force_on_j, torque_i, torque_j, rolling_i,
@@ -194,6 +193,8 @@ void ParticleSystem::rebuild() {
     if (found == law_of_classes_.end()) {
       laws_.push_back(make_pair_law(specs_[key.i], specs_[key.j], settings_));
       coefficients_.push_back(contact_coefficients(laws_.back()));
+      rolls_ = rolls_ || laws_.back().coefficients.rolling_friction > 0.0;
+      spins_ = spins_ || laws_.back().coefficients.spinning_friction > 0.0;
       law_bodies_.push_back({radius_[key.i], radius_[key.j], inverse_inertia_[key.i], inverse_inertia_[key.j],
                              free_lanes_[key.i], free_lanes_[key.j]});
       found = law_of_classes_.emplace(pair_class, static_cast<int>(laws_.size()) - 1).first;
@@ -248,7 +249,6 @@ __attribute__((flatten)) void ParticleSystem::contact_slot(long k) {
   put(slots_.normal, k, g.normal);
   slots_.overlap[k] = g.overlap;
   slots_.normal_force[k] = f.normal_force;
-  slots_.cohesion[k] = f.cohesion;
   put(slots_.tangential_force, k, f.tangential.force);
   slots_.sliding[k] = f.tangential.sliding ? -1 : 0;
   put(slots_.force_on_j, k, f.force_on_j);
@@ -327,6 +327,7 @@ __attribute__((flatten)) void ParticleSystem::resistance_slot(long k) {
   }
   put(slots_.rolling_i, k, rolling.on_i);
   put(slots_.rolling_j, k, rolling.on_j);
+  if (!spins_) return;  // the spinning fields stay +0
   put(slots_.spinning_i, k, spinning.on_i);
   put(slots_.spinning_j, k, spinning.on_j);
 }
@@ -390,28 +391,33 @@ void ParticleSystem::compute_forces() {
     predicted_spin_[k] =
         predicted_angular_velocity<double>(free_[k], angular_velocity_[k], inverse_inertia_[k], loads_[k].torque, dt);
   });
-  resistance_pass();
+  if (rolls_ || spins_) resistance_pass();  // else every rolling and spinning field is +0
   const double *rix = slots_.rolling_i[0].data(), *riy = slots_.rolling_i[1].data(), *riz = slots_.rolling_i[2].data();
   const double *rjx = slots_.rolling_j[0].data(), *rjy = slots_.rolling_j[1].data(), *rjz = slots_.rolling_j[2].data();
   const double *six = slots_.spinning_i[0].data(), *siy = slots_.spinning_i[1].data(),
                *siz = slots_.spinning_i[2].data();
   const double *sjx = slots_.spinning_j[0].data(), *sjy = slots_.spinning_j[1].data(),
                *sjz = slots_.spinning_j[2].data();
-  detail::parallel_for(n, threads_, [&](long k) {
-    double x = loads_[k].torque.x(), y = loads_[k].torque.y(), z = loads_[k].torque.z();
-    for (int at = body_start_[k], end = body_start_[k + 1]; at < end; ++at) {
-      const int entry = entries[at];
-      const int slot = entry >> 1;
-      if ((entry & 1) == 0) {
-        x += rix[slot], y += riy[slot], z += riz[slot];
-        x += six[slot], y += siy[slot], z += siz[slot];
-      } else {
-        x += rjx[slot], y += rjy[slot], z += rjz[slot];
-        x += sjx[slot], y += sjy[slot], z += sjz[slot];
+  // (without any spinning coefficient the spinning fields are +0: not read)
+  auto add_torques = [&]<bool spinning>(std::bool_constant<spinning>) {
+    detail::parallel_for(n, threads_, [&](long k) {
+      double x = loads_[k].torque.x(), y = loads_[k].torque.y(), z = loads_[k].torque.z();
+      for (int at = body_start_[k], end = body_start_[k + 1]; at < end; ++at) {
+        const int entry = entries[at];
+        const int slot = entry >> 1;
+        if ((entry & 1) == 0) {
+          x += rix[slot], y += riy[slot], z += riz[slot];
+          if constexpr (spinning) x += six[slot], y += siy[slot], z += siz[slot];
+        } else {
+          x += rjx[slot], y += rjy[slot], z += rjz[slot];
+          if constexpr (spinning) x += sjx[slot], y += sjy[slot], z += sjz[slot];
+        }
       }
-    }
-    loads_[k].torque = Vec3(x, y, z);
-  });
+      loads_[k].torque = Vec3(x, y, z);
+    });
+  };
+  if (spins_) add_torques(std::true_type{});
+  else if (rolls_) add_torques(std::false_type{});
 }
 
 // Semi-implicit Euler, as System::integrate: v += dt F/m, w += dt T/I, then x += dt v.
@@ -438,8 +444,9 @@ std::vector<ContactRecord> ParticleSystem::contacts() const {
     r.key = {slots_.key[k].i, slots_.key[k].j, 0};
     r.normal = get(slots_.normal, k);
     r.overlap = slots_.overlap[k];
-    r.normal_force = (slots_.normal_force[k] - slots_.cohesion[k]) * r.normal;
-    r.cohesion_force = -slots_.cohesion[k] * r.normal;
+    const double cohesion = coefficients_[slots_.law[k]].cohesion;  // a constant of the law (contact.h)
+    r.normal_force = (slots_.normal_force[k] - cohesion) * r.normal;
+    r.cohesion_force = -cohesion * r.normal;
     r.tangential_force = get(slots_.tangential_force, k);
     r.rolling_torque = get(slots_.rolling_i, k);
     r.spinning_torque = get(slots_.spinning_i, k);

@@ -85,7 +85,6 @@ class ParticleSystem {
     std::vector<double> normal[3];
     std::vector<double> overlap;
     std::vector<double> normal_force;  // F_n without cohesion
-    std::vector<double> cohesion;      // F_c, acting along -n on j
     std::vector<double> tangential_force[3];
     std::vector<std::int64_t> sliding;  // -1 or 0, as touching
     // the contact's loads on the bodies, and its rolling and spinning torques (read while touching)
@@ -136,6 +135,7 @@ class ParticleSystem {
   std::vector<PairLaw> laws_;
   std::vector<ContactCoefficients> coefficients_;  // laws_[k]'s, as the contact pipeline reads them
   std::vector<LawBodies> law_bodies_;              // laws_[k]'s bodies
+  bool rolls_ = false, spins_ = false;  // some law has rolling, spinning friction (else those fields stay +0)
   std::vector<int> class_of_;                           // bodies equal in all a law depends on share a class
   std::map<std::pair<int, int>, int> law_of_classes_;   // (class i, class j) -> laws_ index
   Slots slots_;
