@@ -197,12 +197,16 @@ TEST(Cli, BenchWritesTheFiguresAndChecksThePhysics) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("bit-identical to those of 1 thread"), std::string::npos) << r.output;
   const nlohmann::json figures = nlohmann::json::parse(read(dir / "bench.json"));
-  ASSERT_EQ(figures.size(), 4u);  // solver 1 and 2 threads, LAMMPS 1 and 2 ranks
+  // solver 1 and 2 threads, LAMMPS 1 and 2 ranks, and two 1-thread solver runs at once
+  ASSERT_EQ(figures.size(), 5u);
+  EXPECT_EQ(figures[4]["code"], "solver_two_runs_at_once");
+  EXPECT_EQ(figures[4]["threads"], 2);
+  EXPECT_NE(r.output.find("machine: two independent 1-thread solver runs at once reach"), std::string::npos);
   for (const auto& f : figures) {
     for (const char* key : {"code", "threads", "particles", "steps", "contacts_per_particle", "particle_steps_per_s"})
       EXPECT_TRUE(f.contains(key)) << key;
     EXPECT_EQ(f["particles"], 512);
-    if (f["code"] == "solver" || have_lammps) {
+    if (f["code"] != "lammps" || have_lammps) {
       EXPECT_EQ(f["status"], "ok") << f.dump();
       EXPECT_GT(f["particle_steps_per_s"].get<double>(), 0.0);
       EXPECT_NEAR(f["contacts"][0].get<double>(), 5.25, 1e-12);  // 8 x 8 x 8 lattice: 3 x 7 x 64 x 2 / 512
