@@ -60,6 +60,7 @@ Measured run_solver_bench(const lammps::ManySpheres& deck, int threads, int lane
   m.steps = deck.steps;
   const double memory_before = allocated_bytes();
   solver::ParticleSystem system(bench::solver_bodies(deck), bench::solver_settings(deck), {threads, 0.0, lanes});
+  system.keep_contact_details(false);  // the benchmark reads no contact records
   auto sample = [&](long step) {
     m.thermo_steps.push_back(step);
     m.kinetic_energy.push_back(system.kinetic_energy());

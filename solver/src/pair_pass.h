@@ -172,10 +172,12 @@ __attribute__((flatten)) void ParticleSystem::pair_contacts(long first, long las
     store(slots_.displacement, base, lanes, lanes::select(touching, state.tangential_displacement, lanes::zero<T>()));
     store(slots_.impact_speed, base, lanes, lanes::select(touching, state.impact_speed, T(0.0)));
     store(slots_.normal, base, lanes, g.normal);
-    store(slots_.overlap, base, lanes, g.overlap);
+    if (details_ || spins_) store(slots_.overlap, base, lanes, g.overlap);  // read by spinning and the records
     store(slots_.normal_force, base, lanes, f.normal_force);
-    store(slots_.tangential_force, base, lanes, f.tangential.force);
-    store(slots_.sliding, base, lanes, f.tangential.sliding);
+    if (details_) {  // read by the records only
+      store(slots_.tangential_force, base, lanes, f.tangential.force);
+      store(slots_.sliding, base, lanes, f.tangential.sliding);
+    }
     // +0 where the lane does not touch: the per-body sums add every slot (particles.cpp)
     const V3<T> none = lanes::zero<T>();
     store(slots_.force_on_j, base, lanes, lanes::select(touching, f.force_on_j, none));

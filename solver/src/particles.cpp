@@ -249,8 +249,10 @@ __attribute__((flatten)) void ParticleSystem::contact_slot(long k) {
   put(slots_.normal, k, g.normal);
   slots_.overlap[k] = g.overlap;
   slots_.normal_force[k] = f.normal_force;
-  put(slots_.tangential_force, k, f.tangential.force);
-  slots_.sliding[k] = f.tangential.sliding ? -1 : 0;
+  if (details_) {  // read by the records only
+    put(slots_.tangential_force, k, f.tangential.force);
+    slots_.sliding[k] = f.tangential.sliding ? -1 : 0;
+  }
   put(slots_.force_on_j, k, f.force_on_j);
   put(slots_.torque_i, k, f.torque_i);
   put(slots_.torque_j, k, f.torque_j);
@@ -437,6 +439,7 @@ void ParticleSystem::integrate() {
 }
 
 std::vector<ContactRecord> ParticleSystem::contacts() const {
+  if (!details_) throw std::logic_error("solver: contacts() of a ParticleSystem that keeps no contact details");
   std::vector<ContactRecord> out;
   for (int k : key_order_) {
     if (!slots_.touching[k]) continue;

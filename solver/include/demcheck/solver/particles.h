@@ -59,7 +59,11 @@ class ParticleSystem {
   const Vec3& angular_velocity(int k) const { return angular_velocity_[k]; }
   const std::vector<BodyLoad>& loads() const { return loads_; }
   // The contacts of the last force evaluation, ordered by (body_i, body_j) as System's.
+  // Throws std::logic_error without contact details (keep_contact_details).
   std::vector<ContactRecord> contacts() const;
+  // Whether each force evaluation keeps what only contacts() reads (tangential force, sliding,
+  // overlap): on by default; off saves 40 bytes of stores a contact a step (the benchmark).
+  void keep_contact_details(bool keep) { details_ = keep; }
   std::size_t sphere_contacts() const;  // touching sphere pairs
   // Translational plus rotational energy of the free bodies [J], summed in a fixed order.
   double kinetic_energy() const;
@@ -135,6 +139,7 @@ class ParticleSystem {
   std::vector<PairLaw> laws_;
   std::vector<ContactCoefficients> coefficients_;  // laws_[k]'s, as the contact pipeline reads them
   std::vector<LawBodies> law_bodies_;              // laws_[k]'s bodies
+  bool details_ = true;
   bool rolls_ = false, spins_ = false;  // some law has rolling, spinning friction (else those fields stay +0)
   std::vector<int> class_of_;                           // bodies equal in all a law depends on share a class
   std::map<std::pair<int, int>, int> law_of_classes_;   // (class i, class j) -> laws_ index
