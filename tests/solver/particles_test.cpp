@@ -220,6 +220,23 @@ TEST(ParticleSystem, EveryPairWidthGivesTheBitsOfOneAtATime) {
     }
 }
 
+// Without contact details the bodies move the same, to the bit; only contacts() is unavailable.
+TEST(ParticleSystem, ContactDetailsChangeNoBit) {
+  const std::vector<Body> bodies = random_cloud(600, 31, true);
+  ParticleSystem kept(bodies, hertz_settings()), bare(bodies, hertz_settings());
+  bare.keep_contact_details(false);
+  for (int n = 0; n < 100; ++n) {
+    kept.step();
+    bare.step();
+  }
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    ASSERT_EQ(kept.position(static_cast<int>(k)), bare.position(static_cast<int>(k))) << k;
+    ASSERT_EQ(kept.angular_velocity(static_cast<int>(k)), bare.angular_velocity(static_cast<int>(k))) << k;
+  }
+  EXPECT_GT(kept.sphere_contacts(), 100u);
+  EXPECT_THROW(bare.contacts(), std::logic_error);
+}
+
 TEST(ParticleSystem, AWidthTheCpuCannotRunIsAnError) {
   EXPECT_THROW(ParticleSystem(random_cloud(10, 1, true), hertz_settings(), {1, 0.0, 3}), std::invalid_argument);
 }
