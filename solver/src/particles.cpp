@@ -269,28 +269,31 @@ void ParticleSystem::over_chunks(long count, Pass&& pass) {
   });
 }
 
+// run<W, plates>(first chunk, last chunk) over the sphere pairs and then the plate contacts, at
+// the width lanes_.
+template <class Run>
+void ParticleSystem::over_lanes(Run&& run) {
+  auto part = [&]<bool plates>(std::bool_constant<plates>, long slots) {
+    over_chunks(slots, [&](long a, long b) {
+      switch (lanes_) {
+        case 8: run.template operator()<8, plates>(a, b); break;
+        case 4: run.template operator()<4, plates>(a, b); break;
+        default: run.template operator()<2, plates>(a, b); break;
+      }
+    });
+  };
+  part(std::false_type{}, pair_count_);
+  part(std::true_type{}, static_cast<long>(slots_.size()) - pair_count_);
+}
+
 // The sphere pairs and then the plate contacts `lanes_` at a time (pair_pass.h), or every slot one
 // at a time.
 void ParticleSystem::contact_pass() {
-  const long count = static_cast<long>(slots_.size());
   if (lanes_ == 1) {
-    detail::parallel_for(count, threads_, [&](long k) { contact_slot(k); });
+    detail::parallel_for(static_cast<long>(slots_.size()), threads_, [&](long k) { contact_slot(k); });
     return;
   }
-  over_chunks(pair_count_, [&](long a, long b) {
-    switch (lanes_) {
-      case 8: pair_contacts<8, false>(a, b); break;
-      case 4: pair_contacts<4, false>(a, b); break;
-      default: pair_contacts<2, false>(a, b); break;
-    }
-  });
-  over_chunks(count - pair_count_, [&](long a, long b) {
-    switch (lanes_) {
-      case 8: pair_contacts<8, true>(a, b); break;
-      case 4: pair_contacts<4, true>(a, b); break;
-      default: pair_contacts<2, true>(a, b); break;
-    }
-  });
+  over_lanes([&]<int W, bool plates>(long a, long b) { pair_contacts<W, plates>(a, b); });
 }
 
 // Rolling and spinning of one touching contact against the angular velocities the bodies would
@@ -335,25 +338,11 @@ __attribute__((flatten)) void ParticleSystem::resistance_slot(long k) {
 }
 
 void ParticleSystem::resistance_pass() {
-  const long count = static_cast<long>(slots_.size());
   if (lanes_ == 1) {
-    detail::parallel_for(count, threads_, [&](long k) { resistance_slot(k); });
+    detail::parallel_for(static_cast<long>(slots_.size()), threads_, [&](long k) { resistance_slot(k); });
     return;
   }
-  over_chunks(pair_count_, [&](long a, long b) {
-    switch (lanes_) {
-      case 8: pair_resistance<8, false>(a, b); break;
-      case 4: pair_resistance<4, false>(a, b); break;
-      default: pair_resistance<2, false>(a, b); break;
-    }
-  });
-  over_chunks(count - pair_count_, [&](long a, long b) {
-    switch (lanes_) {
-      case 8: pair_resistance<8, true>(a, b); break;
-      case 4: pair_resistance<4, true>(a, b); break;
-      default: pair_resistance<2, true>(a, b); break;
-    }
-  });
+  over_lanes([&]<int W, bool plates>(long a, long b) { pair_resistance<W, plates>(a, b); });
 }
 
 void ParticleSystem::compute_forces() {

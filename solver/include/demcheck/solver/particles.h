@@ -123,6 +123,8 @@ class ParticleSystem {
   // Runs pass(first chunk, last chunk) over the chunks of `count` slots in blocks, on the threads.
   template <class Pass>
   void over_chunks(long count, Pass&& pass);
+  template <class Run>
+  void over_lanes(Run&& run);
 
   std::vector<Body> specs_;  // as given: shape, motion, material, size; the state is in the arrays
   Settings settings_;
