@@ -141,10 +141,7 @@ __attribute__((flatten)) void ParticleSystem::pair_contacts(long first, long las
     int copy_i[W], copy_j[W];
     const int* body_i = lane_bodies(slots_.body_i, base, lanes, copy_i);
     const int* body_j = lane_bodies(slots_.body_j, base, lanes, copy_j);
-    const BodyKinematicsOf<T> ki{gather<T>(position_, body_i), gather<T>(velocity_, body_i),
-                                 gather<T>(angular_velocity_, body_i)};
-    const BodyKinematicsOf<T> kj{gather<T>(position_, body_j), gather<T>(velocity_, body_j),
-                                 gather<T>(angular_velocity_, body_j)};
+    const BodyKinematicsOf<T> ki = kinematics<T>(body_i), kj = kinematics<T>(body_j);
     // one law in every lane (equal spheres): the law's bodies and coefficients are broadcast
     const bool one = one_law(base, lanes);
     const LawBodies& bodies = law_bodies_[slots_.law[base]];
@@ -191,6 +188,28 @@ __attribute__((flatten)) void ParticleSystem::pair_contacts(long first, long las
   else if (HookeExponents::match(law)) run(HookeExponents{});
   else if (FloresExponents::match(law)) run(FloresExponents{});
   else run(LawExponents{});
+}
+
+// The lanes' bodies' positions, velocities and angular velocities: 8 lanes transpose 8 bodies'
+// blocks of motion_ and gather w_z; other widths gather every component.
+template <class T>
+BodyKinematicsOf<T> ParticleSystem::kinematics(const int* body) const {
+  using namespace pair_lanes;
+#if defined(__AVX512F__)
+  if constexpr (T::width == 8) {
+    const double* rows[8];
+    int index[8];
+    for (int l = 0; l < 8; ++l) {
+      rows[l] = motion_.data() + 8 * body[l];
+      index[l] = 3 * body[l];
+    }
+    Pack<8> c[8];
+    lanes::transpose8(rows, c);
+    const T spin_z = T::gather(angular_velocity_.data()->data() + 2, index);
+    return {{c[0], c[1], c[2]}, {c[3], c[4], c[5]}, {c[6], c[7], spin_z}};
+  }
+#endif
+  return {gather<T>(position_, body), gather<T>(velocity_, body), gather<T>(angular_velocity_, body)};
 }
 
 // Whether slots [base, base + lanes) share one law.

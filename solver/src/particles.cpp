@@ -95,6 +95,8 @@ ParticleSystem::ParticleSystem(std::vector<Body> bodies, Settings settings, Part
   class_of_.resize(n);
   for (std::size_t k = 0; k < n; ++k)
     class_of_[k] = classes.emplace(law_class(specs_[k]), static_cast<int>(classes.size())).first->second;
+  motion_.resize(8 * n);
+  for (std::size_t k = 0; k < n; ++k) pack_motion(static_cast<long>(k));
   skin_ = options.skin > 0.0 ? options.skin : (std::isfinite(smallest) ? kDefaultSkinPerDiameter * 2.0 * smallest : 0.0);
   rebuild();
 }
@@ -126,6 +128,16 @@ bool ParticleSystem::needs_rebuild() const {
     return (position_[k] - built_at_[k]).squaredNorm();
   });
   return std::sqrt(largest) > 0.5 * skin_;
+}
+
+void ParticleSystem::pack_motion(long body) {
+  double* block = motion_.data() + 8 * body;
+  for (int d = 0; d < 3; ++d) {
+    block[d] = position_[body][d];
+    block[3 + d] = velocity_[body][d];
+  }
+  block[6] = angular_velocity_[body].x();
+  block[7] = angular_velocity_[body].y();
 }
 
 void ParticleSystem::Slots::resize(std::size_t n) {
@@ -422,6 +434,7 @@ void ParticleSystem::integrate() {
       angular_velocity_[k] += sphere_spin_increment(loads_[k].torque, inertia_[k], dt);
     }
     position_[k] += dt * velocity_[k];
+    pack_motion(k);
   });
   ++steps_;
   time_ = static_cast<double>(steps_) * dt;

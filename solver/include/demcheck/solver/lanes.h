@@ -272,6 +272,32 @@ bool any(Mask<W> c) {
   return false;
 }
 
+// column[c][l] = rows[l][c] for the 8 x 8 doubles of 8 rows: 8 loads and 24 shuffles (pairs of rows
+// within 128-bit lanes, then two rounds of whole 128-bit lanes) instead of 8 gathers. GCC's generic
+// shuffles: AVX-512 makes them vunpcklpd, vunpckhpd and vshuff64x2.
+inline void transpose8(const double* const (&rows)[8], Pack<8> (&column)[8]) {
+  using raw = Pack<8>::raw;
+  using index = Pack<8>::bits;
+  constexpr index kLow = {0, 8, 2, 10, 4, 12, 6, 14}, kHigh = {1, 9, 3, 11, 5, 13, 7, 15};
+  constexpr index kEvenLanes = {0, 1, 4, 5, 8, 9, 12, 13}, kOddLanes = {2, 3, 6, 7, 10, 11, 14, 15};
+  raw r[8], t[8], u[8];
+  for (int l = 0; l < 8; ++l) r[l] = Pack<8>::load(rows[l]).v;
+  for (int p = 0; p < 4; ++p) {
+    t[2 * p] = __builtin_shuffle(r[2 * p], r[2 * p + 1], kLow);       // (r0_0 r1_0)(r0_2 r1_2)(r0_4 r1_4)(r0_6 r1_6)
+    t[2 * p + 1] = __builtin_shuffle(r[2 * p], r[2 * p + 1], kHigh);  // the odd columns
+  }
+  for (int h = 0; h < 2; ++h)      // rows 0-3, rows 4-7
+    for (int o = 0; o < 2; ++o) {  // even, odd columns
+      const raw a = t[4 * h + o], b = t[4 * h + 2 + o];
+      u[4 * h + o] = __builtin_shuffle(a, b, kEvenLanes);     // columns o, o + 4
+      u[4 * h + 2 + o] = __builtin_shuffle(a, b, kOddLanes);  // columns o + 2, o + 6
+    }
+  for (int c = 0; c < 4; ++c) {
+    column[c] = Pack<8>::from_raw(__builtin_shuffle(u[c], u[4 + c], kEvenLanes));
+    column[c + 4] = Pack<8>::from_raw(__builtin_shuffle(u[c], u[4 + c], kOddLanes));
+  }
+}
+
 template <class T>
 Vec3Of<T> zero() {
   if constexpr (std::is_same_v<T, double>) return Vec3::Zero();

@@ -50,6 +50,7 @@ class ParticleSystem {
   void launch(int body, const Vec3& velocity, const Vec3& angular_velocity) {
     velocity_[body] = velocity;
     angular_velocity_[body] = angular_velocity;
+    pack_motion(body);
   }
 
   double time() const { return time_; }
@@ -107,6 +108,7 @@ class ParticleSystem {
 
   void rebuild();
   bool needs_rebuild() const;
+  void pack_motion(long body);  // motion_'s copy of the body's state
   void contact_pass();
   void resistance_pass();
   void contact_slot(long k);     // one slot, one lane
@@ -120,6 +122,8 @@ class ParticleSystem {
   template <class T>
   ContactCoefficientsOf<T> lane_coefficients(long base, int lanes, bool one_law) const;
   bool one_law(long base, int lanes) const;
+  template <class T>
+  BodyKinematicsOf<T> kinematics(const int* body) const;
   // Runs pass(first chunk, last chunk) over the chunks of `count` slots in blocks, on the threads.
   template <class Pass>
   void over_chunks(long count, Pass&& pass);
@@ -132,6 +136,9 @@ class ParticleSystem {
   int lanes_ = 1;
   double skin_ = 0.0;
   std::vector<Vec3> position_, velocity_, angular_velocity_, plate_normal_;
+  // x, v and the first two components of w of each body, 8 doubles a body: the 8-lane pair pass
+  // loads 8 bodies' blocks and transposes them (lanes.h) instead of gathering 8 components
+  std::vector<double> motion_;
   std::vector<double> radius_, mass_, inertia_, inverse_inertia_;
   std::vector<char> free_, plate_;
   std::vector<char> moves_;  // free or prescribed: integrated
