@@ -26,17 +26,26 @@ void parallel_for(long count, int threads, Body&& body) {
   for (long k = 0; k < count; ++k) body(k);
 }
 
-// parallel_for over `count` blocks of work that together hold `items` items: as many threads as the
-// items pay for.
-template <class Body>
-void parallel_blocks(long count, long items, int threads, Body&& body) {
-  threads = std::min(static_cast<long>(threads_for(items, threads)), std::max(1L, count));
+// Two independent loops over blocks of work that together hold `items` items, in one parallel
+// region (one fork and one barrier instead of two each) on as many threads as the items pay for:
+// first(0 .. count_first), then second(0 .. count_second), with no barrier between them (they
+// write different items).
+template <class First, class Second>
+void parallel_blocks_then(long count_first, long count_second, long items, int threads, First&& first,
+                          Second&& second) {
+  threads = std::min(static_cast<long>(threads_for(items, threads)), std::max(1L, count_first + count_second));
   if (threads <= 1) {
-    for (long k = 0; k < count; ++k) body(k);
+    for (long k = 0; k < count_first; ++k) first(k);
+    for (long k = 0; k < count_second; ++k) second(k);
     return;
   }
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (long k = 0; k < count; ++k) body(k);
+#pragma omp parallel num_threads(threads)
+  {
+#pragma omp for schedule(static) nowait
+    for (long k = 0; k < count_first; ++k) first(k);
+#pragma omp for schedule(static)
+    for (long k = 0; k < count_second; ++k) second(k);
+  }
 }
 
 // max over k of value(k); the maximum is exact, so the result does not depend on `threads`.

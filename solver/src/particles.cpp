@@ -270,32 +270,26 @@ __attribute__((flatten)) void ParticleSystem::contact_slot(long k) {
   put(slots_.torque_j, k, f.torque_j);
 }
 
-template <class Pass>
-void ParticleSystem::over_chunks(long count, Pass&& pass) {
-  constexpr long kChunksPerBlock = 16;  // a thread takes runs of neighbouring slots
-  const long chunks = (count + lanes_ - 1) / lanes_;
-  const long blocks = (chunks + kChunksPerBlock - 1) / kChunksPerBlock;
-  detail::parallel_blocks(blocks, count, threads_, [&](long b) {
-    const long first = b * kChunksPerBlock;
-    pass(first, std::min(chunks, first + kChunksPerBlock));
-  });
-}
-
-// run<W, plates>(first chunk, last chunk) over the sphere pairs and then the plate contacts, at
-// the width lanes_.
+// run<W, plates>(first chunk, last chunk) over the sphere pairs and the plate contacts, in blocks of
+// chunks (a thread takes runs of neighbouring slots), at the width lanes_, in one parallel region.
 template <class Run>
 void ParticleSystem::over_lanes(Run&& run) {
-  auto part = [&]<bool plates>(std::bool_constant<plates>, long slots) {
-    over_chunks(slots, [&](long a, long b) {
-      switch (lanes_) {
-        case 8: run.template operator()<8, plates>(a, b); break;
-        case 4: run.template operator()<4, plates>(a, b); break;
-        default: run.template operator()<2, plates>(a, b); break;
-      }
-    });
+  constexpr long kChunksPerBlock = 16;
+  const long plates = static_cast<long>(slots_.size()) - pair_count_;
+  const long pair_chunks = (pair_count_ + lanes_ - 1) / lanes_, plate_chunks = (plates + lanes_ - 1) / lanes_;
+  auto block = [&]<bool of_plates>(std::bool_constant<of_plates>, long b) {
+    const long first = b * kChunksPerBlock;
+    const long last = std::min(of_plates ? plate_chunks : pair_chunks, first + kChunksPerBlock);
+    switch (lanes_) {
+      case 8: run.template operator()<8, of_plates>(first, last); break;
+      case 4: run.template operator()<4, of_plates>(first, last); break;
+      default: run.template operator()<2, of_plates>(first, last); break;
+    }
   };
-  part(std::false_type{}, pair_count_);
-  part(std::true_type{}, static_cast<long>(slots_.size()) - pair_count_);
+  detail::parallel_blocks_then(
+      (pair_chunks + kChunksPerBlock - 1) / kChunksPerBlock, (plate_chunks + kChunksPerBlock - 1) / kChunksPerBlock,
+      static_cast<long>(slots_.size()), threads_, [&](long b) { block(std::false_type{}, b); },
+      [&](long b) { block(std::true_type{}, b); });
 }
 
 // The sphere pairs and then the plate contacts `lanes_` at a time (pair_pass.h), or every slot one

@@ -124,9 +124,6 @@ class ParticleSystem {
   bool one_law(long base, int lanes) const;
   template <class T>
   BodyKinematicsOf<T> kinematics(const int* body) const;
-  // Runs pass(first chunk, last chunk) over the chunks of `count` slots in blocks, on the threads.
-  template <class Pass>
-  void over_chunks(long count, Pass&& pass);
   template <class Run>
   void over_lanes(Run&& run);
 
