@@ -10,6 +10,8 @@
 //   the angular velocity under every contact force and torque, not under the resistance of the
 //   body's other contacts as System's sequential pass does. For a body with one resisting contact
 //   (every two-body test) the two are the same.
+// - the contact and resistance passes compute W slots at a time (pair_pass.h: the same force-law
+//   templates on Pack<W>, lanes.h), and every width gives the bits of one slot at a time.
 // Spheres' orientations are not integrated (a sphere's contact geometry does not depend on it).
 #pragma once
 
@@ -92,7 +94,8 @@ class ParticleSystem {
     std::vector<double> normal_force;  // F_n without cohesion
     std::vector<double> tangential_force[3];
     std::vector<std::int64_t> sliding;  // -1 or 0, as touching
-    // the contact's loads on the bodies, and its rolling and spinning torques (read while touching)
+    // the contact's loads on the bodies, and its rolling and spinning torques; +0 where the slot
+    // does not touch (the per-body sums add every slot: particles.cpp compute_forces)
     std::vector<double> force_on_j[3], torque_i[3], torque_j[3];
     std::vector<double> rolling_i[3], rolling_j[3], spinning_i[3], spinning_j[3];
     std::size_t size() const { return key.size(); }
