@@ -7,6 +7,7 @@
 #pragma once
 
 #include <algorithm>
+#include <type_traits>
 
 #include "demcheck/solver/contact.h"
 #include "demcheck/solver/particles.h"
@@ -15,18 +16,6 @@
 namespace demcheck::solver {
 
 namespace pair_lanes {
-
-template <class T>
-void put(V3<T>& v, int lane, const Vec3& x) {
-  v.x.set(lane, x.x());
-  v.y.set(lane, x.y());
-  v.z.set(lane, x.z());
-}
-
-template <class T>
-Vec3 take(const V3<T>& v, int lane) {
-  return {v.x[lane], v.y[lane], v.z[lane]};
-}
 
 // W neighbouring slots' field from `base` on; a short last chunk (`lanes` < W) repeats its last
 // slot in the idle lanes, and nothing is stored from them.
@@ -80,6 +69,14 @@ T gather(const std::vector<double>& field, const int* body) {
 template <class T>
 TruthOf<T> gather(const std::vector<std::int64_t>& field, const int* body) {
   return TruthOf<T>::gather(field.data(), body);
+}
+
+// A body value of each lane: `shared` in every lane when the lanes have one law (it is the law's,
+// ParticleSystem::LawBodies), else each lane's own from `field`.
+template <class T, class Value>
+auto law_or_gather(bool one_law, Value shared, const std::vector<Value>& field, const int* body) {
+  if constexpr (std::is_same_v<Value, double>) return one_law ? T(shared) : gather<T>(field, body);
+  else return one_law ? TruthOf<T>(shared != 0) : gather<T>(field, body);
 }
 
 template <class T>
@@ -145,8 +142,8 @@ __attribute__((flatten)) void ParticleSystem::pair_contacts(long first, long las
     // one law in every lane (equal spheres): the law's bodies and coefficients are broadcast
     const bool one = one_law(base, lanes);
     const LawBodies& bodies = law_bodies_[slots_.law[base]];
-    const T radius_i = one ? T(bodies.radius_i) : gather<T>(radius_, body_i);
-    const T radius_j = one ? T(bodies.radius_j) : gather<T>(radius_, body_j);
+    const T radius_i = law_or_gather<T>(one, bodies.radius_i, radius_, body_i);
+    const T radius_j = law_or_gather<T>(one, bodies.radius_j, radius_, body_j);
     ContactCoefficientsOf<T> law = lane_coefficients<T>(base, lanes, one);
     Exponents::apply(law);
 
@@ -231,17 +228,17 @@ ContactCoefficientsOf<T> ParticleSystem::lane_coefficients(long base, int lanes,
   law.normal.damping_divided_by_impact_speed = first.normal.damping_divided_by_impact_speed;
   law.tangential.stiffness_exponent = first.tangential.stiffness_exponent;
   law.tangential.damping_exponent = first.tangential.damping_exponent;
+  if (one) {
+    law.normal.stiffness = first.normal.stiffness;
+    law.normal.damping = first.normal.damping;
+    law.tangential.stiffness = first.tangential.stiffness;
+    law.tangential.damping = first.tangential.damping;
+    law.friction = first.friction;
+    law.cohesion = first.cohesion;
+    return law;
+  }
   for (int l = 0; l < W; ++l) {
-    const ContactCoefficients& c = one ? first : coefficients_[slots_.law[base + std::min(l, lanes - 1)]];
-    if (one) {
-      law.normal.stiffness = c.normal.stiffness;
-      law.normal.damping = c.normal.damping;
-      law.tangential.stiffness = c.tangential.stiffness;
-      law.tangential.damping = c.tangential.damping;
-      law.friction = c.friction;
-      law.cohesion = c.cohesion;
-      break;
-    }
+    const ContactCoefficients& c = coefficients_[slots_.law[base + std::min(l, lanes - 1)]];
     law.normal.stiffness.set(l, c.normal.stiffness);
     law.normal.damping.set(l, c.normal.damping);
     law.tangential.stiffness.set(l, c.tangential.stiffness);
@@ -259,64 +256,58 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
   using T = Pack<W>;
   using Truth = TruthOf<T>;
   using namespace pair_lanes;
-  const T dt(settings_.dt);
   const long offset = plates ? pair_count_ : 0;
   const long end = plates ? static_cast<long>(slots_.size()) : pair_count_;
   for (long chunk = first; chunk < last; ++chunk) {
     const long base = offset + chunk * W;
     const int lanes = static_cast<int>(std::min<long>(W, end - base));
     const Truth touching = load<Truth>(slots_.touching, base, lanes);
-    if (!lanes::any(touching)) {  // +0 torques (particles.cpp)
-      for (auto* field : {&slots_.rolling_i, &slots_.rolling_j, &slots_.spinning_i, &slots_.spinning_j})
-        if (spins_ || (field != &slots_.spinning_i && field != &slots_.spinning_j))
-          store(*field, base, lanes, lanes::zero<T>());
-      continue;
-    }
-    int copy_i[W], copy_j[W];
-    const int* body_i = lane_bodies(slots_.body_i, base, lanes, copy_i);
-    const int* body_j = lane_bodies(slots_.body_j, base, lanes, copy_j);
-    T rolling_friction, spinning_friction;  // one law in every lane is broadcast
-    const bool one = one_law(base, lanes);
-    for (int l = 0; l < (one ? 1 : W); ++l) {
-      const PairCoefficients& c = laws_[slots_.law[base + std::min(l, lanes - 1)]].coefficients;
+    // without a coefficient or a touching contact in any lane the torques are zero (the functions
+    // give zero lane by lane)
+    TorquePairOf<T> rolling, spinning;
+    if (lanes::any(touching)) {
+      int copy_i[W], copy_j[W];
+      const int* body_i = lane_bodies(slots_.body_i, base, lanes, copy_i);
+      const int* body_j = lane_bodies(slots_.body_j, base, lanes, copy_j);
+      const bool one = one_law(base, lanes);
+      T rolling_friction, spinning_friction;
       if (one) {
+        const PairCoefficients& c = laws_[slots_.law[base]].coefficients;
         rolling_friction = c.rolling_friction;
         spinning_friction = c.spinning_friction;
-        break;
+      } else {
+        for (int l = 0; l < W; ++l) {
+          const PairCoefficients& c = laws_[slots_.law[base + std::min(l, lanes - 1)]].coefficients;
+          rolling_friction.set(l, c.rolling_friction);
+          spinning_friction.set(l, c.spinning_friction);
+        }
       }
-      rolling_friction.set(l, c.rolling_friction);
-      spinning_friction.set(l, c.spinning_friction);
-    }
-    const LawBodies& bodies = law_bodies_[slots_.law[base]];
-    const Truth free_i = one ? Truth(bodies.free_i != 0) : gather<T>(free_lanes_, body_i);
-    const Truth free_j = one ? Truth(bodies.free_j != 0) : gather<T>(free_lanes_, body_j);
-    const T radius_i = one ? T(bodies.radius_i) : gather<T>(radius_, body_i);
-    const T radius_j = one ? T(bodies.radius_j) : gather<T>(radius_, body_j);
-    const T inverse_i = one ? T(bodies.inverse_inertia_i) : gather<T>(inverse_inertia_, body_i);
-    const T inverse_j = one ? T(bodies.inverse_inertia_j) : gather<T>(inverse_inertia_, body_j);
-    ContactGeometryOf<T> g;
-    g.normal = load<T>(slots_.normal, base, lanes);
-    g.overlap = load<T>(slots_.overlap, base, lanes);
-    g.radius_i = radius_i;
-    g.radius_j = plates ? T(kInfinity) : radius_j;
-    g.j_is_plate = plates;
-    const T normal_force = load<T>(slots_.normal_force, base, lanes);
-    const InverseInertiaOf<T> inverse{inverse_i, inverse_j};
-    // without a coefficient in any lane the torques are zero (the functions give zero lane by lane)
-    TorquePairOf<T> rolling, spinning;
-    if (lanes::any(rolling_friction > T(0.0)))
-      rolling = rolling_torque(g, gather<T>(predicted_spin_, body_i), gather<T>(predicted_spin_, body_j),
-                               rolling_friction, normal_force, inverse, settings_.dt);
-    if (lanes::any(spinning_friction > T(0.0))) {
-      // against the angular velocities under every load but this contact's spinning torque
-      const V3<T> spin_i = gather<T>(angular_velocity_, body_i), spin_j = gather<T>(angular_velocity_, body_j);
-      static_assert(sizeof(BodyLoad) == 6 * sizeof(double));
-      const double* torque = loads_.data()->torque.data();
-      const V3<T> torque_i = gather<T>(torque, 6, body_i), torque_j = gather<T>(torque, 6, body_j);
-      spinning = spinning_torque(
-          g, predicted_angular_velocity<T>(free_i, spin_i, inverse_i, V3<T>(torque_i + rolling.on_i), settings_.dt),
-          predicted_angular_velocity<T>(free_j, spin_j, inverse_j, V3<T>(torque_j + rolling.on_j), settings_.dt),
-          spinning_friction, normal_force, inverse, settings_.dt);
+      const LawBodies& bodies = law_bodies_[slots_.law[base]];
+      ContactGeometryOf<T> g;
+      g.normal = load<T>(slots_.normal, base, lanes);
+      g.overlap = load<T>(slots_.overlap, base, lanes);
+      g.radius_i = law_or_gather<T>(one, bodies.radius_i, radius_, body_i);
+      g.radius_j = plates ? T(kInfinity) : law_or_gather<T>(one, bodies.radius_j, radius_, body_j);
+      g.j_is_plate = plates;
+      const T normal_force = load<T>(slots_.normal_force, base, lanes);
+      const InverseInertiaOf<T> inverse{law_or_gather<T>(one, bodies.inverse_inertia_i, inverse_inertia_, body_i),
+                                        law_or_gather<T>(one, bodies.inverse_inertia_j, inverse_inertia_, body_j)};
+      if (lanes::any(rolling_friction > T(0.0)))
+        rolling = rolling_torque(g, gather<T>(predicted_spin_, body_i), gather<T>(predicted_spin_, body_j),
+                                 rolling_friction, normal_force, inverse, settings_.dt);
+      if (lanes::any(spinning_friction > T(0.0))) {
+        // against the angular velocities under every load but this contact's spinning torque
+        const V3<T> spin_i = gather<T>(angular_velocity_, body_i), spin_j = gather<T>(angular_velocity_, body_j);
+        static_assert(sizeof(BodyLoad) == 6 * sizeof(double));
+        const double* torque = loads_.data()->torque.data();
+        const V3<T> torque_i = gather<T>(torque, 6, body_i), torque_j = gather<T>(torque, 6, body_j);
+        const TruthOf<T> free_i = law_or_gather<T>(one, bodies.free_i, free_lanes_, body_i);
+        const TruthOf<T> free_j = law_or_gather<T>(one, bodies.free_j, free_lanes_, body_j);
+        spinning = spinning_torque(
+            g, predicted_angular_velocity<T>(free_i, spin_i, inverse.body_i, V3<T>(torque_i + rolling.on_i), settings_.dt),
+            predicted_angular_velocity<T>(free_j, spin_j, inverse.body_j, V3<T>(torque_j + rolling.on_j), settings_.dt),
+            spinning_friction, normal_force, inverse, settings_.dt);
+      }
     }
     const V3<T> none = lanes::zero<T>();  // +0 where the lane does not touch (particles.cpp)
     store(slots_.rolling_i, base, lanes, lanes::select(touching, rolling.on_i, none));

@@ -200,7 +200,6 @@ inline Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(), a.x() * b.y() - a.y() * b.x()};
 }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
-inline bool any(bool b) { return b; }
 
 // --- W contacts ---
 template <int W>
