@@ -95,8 +95,10 @@ ParticleSystem::ParticleSystem(std::vector<Body> bodies, Settings settings, Part
   class_of_.resize(n);
   for (std::size_t k = 0; k < n; ++k)
     class_of_[k] = classes.emplace(law_class(specs_[k]), static_cast<int>(classes.size())).first->second;
-  motion_.resize(8 * n);
-  for (std::size_t k = 0; k < n; ++k) pack_motion(static_cast<long>(k));
+  if (packs_motion()) {
+    motion_.resize(8 * n);
+    for (std::size_t k = 0; k < n; ++k) pack_motion(static_cast<long>(k));
+  }
   skin_ = options.skin > 0.0 ? options.skin : (std::isfinite(smallest) ? kDefaultSkinPerDiameter * 2.0 * smallest : 0.0);
   rebuild();
 }
@@ -141,7 +143,6 @@ void ParticleSystem::pack_motion(long body) {
 }
 
 void ParticleSystem::Slots::resize(std::size_t n) {
-  key.assign(n, PairKey{});
   body_i.assign(n, 0);
   body_j.assign(n, 0);
   law.assign(n, 0);
@@ -188,11 +189,10 @@ void ParticleSystem::rebuild() {
     const PairKey key = keys[k];
     const int at = static_cast<int>(plate_[key.j] ? plate_at++ : pair_at++);
     order[k] = at;
-    next.key[at] = key;
     next.body_i[at] = key.i;
     next.body_j[at] = key.j;
-    while (old < key_order_.size() && slots_.key[key_order_[old]] < key) ++old;
-    if (old < key_order_.size() && slots_.key[key_order_[old]] == key) {
+    while (old < key_order_.size() && slots_.key(key_order_[old]) < key) ++old;
+    if (old < key_order_.size() && slots_.key(key_order_[old]) == key) {
       const int from = key_order_[old];  // history and law
       next.law[at] = slots_.law[from];
       next.touching[at] = slots_.touching[from];
@@ -220,17 +220,17 @@ void ParticleSystem::rebuild() {
   // Each body's slots, in key order: the order System adds them to the body's load.
   const std::size_t n = specs_.size();
   body_start_.assign(n + 1, 0);
-  for (const PairKey& key : slots_.key) {
-    ++body_start_[key.i + 1];
-    ++body_start_[key.j + 1];
+  for (std::size_t k = 0; k < count; ++k) {
+    ++body_start_[slots_.body_i[k] + 1];
+    ++body_start_[slots_.body_j[k] + 1];
   }
   for (std::size_t k = 0; k < n; ++k) body_start_[k + 1] += body_start_[k];
   body_slots_.resize(body_start_[n]);
   std::vector<int> fill(body_start_.begin(), body_start_.end() - 1);
   // entries are slot * 2 + side (0: the body is the slot's i, 1: its j)
   for (int at : key_order_) {
-    body_slots_[fill[slots_.key[at].i]++] = 2 * at;
-    body_slots_[fill[slots_.key[at].j]++] = 2 * at + 1;
+    body_slots_[fill[slots_.body_i[at]]++] = 2 * at;
+    body_slots_[fill[slots_.body_j[at]]++] = 2 * at + 1;
   }
   built_at_ = position_;
   ++rebuilds_;
@@ -240,7 +240,7 @@ void ParticleSystem::rebuild() {
 // `flatten`ed: every force function inlined (measured 262 -> 235 ns a particle-step on the bench
 // deck, the same bits).
 __attribute__((flatten)) void ParticleSystem::contact_slot(long k) {
-  const int i = slots_.key[k].i, j = slots_.key[k].j;
+  const int i = slots_.body_i[k], j = slots_.body_j[k];
   const BodyKinematics ki{position_[i], velocity_[i], angular_velocity_[i]};
   const BodyKinematics kj{position_[j], velocity_[j], angular_velocity_[j]};
   const ContactGeometry g = plate_[j] ? sphere_plate(ki, radius_[i], kj, plate_normal_[j])
@@ -314,7 +314,7 @@ __attribute__((flatten)) void ParticleSystem::resistance_slot(long k) {
   auto predicted = [&](int body, const Vec3& torque) {
     return predicted_angular_velocity<double>(free_[body], angular_velocity_[body], inverse_inertia_[body], torque, dt);
   };
-  const int i = slots_.key[k].i, j = slots_.key[k].j;
+  const int i = slots_.body_i[k], j = slots_.body_j[k];
   const PairLaw& pair = laws_[slots_.law[k]];
   ContactGeometry g;
   g.normal = get(slots_.normal, k);
@@ -369,10 +369,11 @@ void ParticleSystem::compute_forces() {
   const double *tix = slots_.torque_i[0].data(), *tiy = slots_.torque_i[1].data(), *tiz = slots_.torque_i[2].data();
   const double *tjx = slots_.torque_j[0].data(), *tjy = slots_.torque_j[1].data(), *tjz = slots_.torque_j[2].data();
   detail::parallel_for(n, threads_, [&](long k) {
-    double sum[3] = {0.0, 0.0, 0.0};
-    if (gravity_on && free_[k])
-      for (int d = 0; d < 3; ++d) sum[d] += mass_[k] * settings_.gravity[d];
-    double x = sum[0], y = sum[1], z = sum[2], tx = 0.0, ty = 0.0, tz = 0.0;
+    double x = 0.0, y = 0.0, z = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
+    if (gravity_on && free_[k]) {
+      const Vec3& g = settings_.gravity;
+      x += mass_[k] * g.x(), y += mass_[k] * g.y(), z += mass_[k] * g.z();
+    }
     for (int at = body_start_[k], end = body_start_[k + 1]; at < end; ++at) {
       const int entry = entries[at];
       const int slot = entry >> 1;
@@ -428,7 +429,7 @@ void ParticleSystem::integrate() {
       angular_velocity_[k] += sphere_spin_increment(loads_[k].torque, inertia_[k], dt);
     }
     position_[k] += dt * velocity_[k];
-    pack_motion(k);
+    if (packs_motion()) pack_motion(k);
   });
   ++steps_;
   time_ = static_cast<double>(steps_) * dt;
@@ -440,7 +441,7 @@ std::vector<ContactRecord> ParticleSystem::contacts() const {
   for (int k : key_order_) {
     if (!slots_.touching[k]) continue;
     ContactRecord r;
-    r.key = {slots_.key[k].i, slots_.key[k].j, 0};
+    r.key = {slots_.body_i[k], slots_.body_j[k], 0};
     r.normal = get(slots_.normal, k);
     r.overlap = slots_.overlap[k];
     const double cohesion = coefficients_[slots_.law[k]].cohesion;  // a constant of the law (contact.h)

@@ -52,7 +52,7 @@ class ParticleSystem {
   void launch(int body, const Vec3& velocity, const Vec3& angular_velocity) {
     velocity_[body] = velocity;
     angular_velocity_[body] = angular_velocity;
-    pack_motion(body);
+    if (packs_motion()) pack_motion(body);
   }
 
   double time() const { return time_; }
@@ -83,8 +83,7 @@ class ParticleSystem {
   // field of W neighbouring slots with one instruction). The sphere pairs come first, in key order,
   // then the sphere-plate slots, in key order; key_order_ lists every slot in key order.
   struct Slots {
-    std::vector<PairKey> key;
-    std::vector<int> body_i, body_j;  // key.i and key.j again, a field each for the lanes' gathers
+    std::vector<int> body_i, body_j;  // the key's two bodies, a field each for the lanes' gathers
     std::vector<int> law;
     std::vector<std::int64_t> touching;  // -1 (every bit) while touching, else 0: a lane mask
     std::vector<double> displacement[3];  // delta_t, the history (contact.h ContactState)
@@ -98,7 +97,8 @@ class ParticleSystem {
     // does not touch (the per-body sums add every slot: particles.cpp compute_forces)
     std::vector<double> force_on_j[3], torque_i[3], torque_j[3];
     std::vector<double> rolling_i[3], rolling_j[3], spinning_i[3], spinning_j[3];
-    std::size_t size() const { return key.size(); }
+    PairKey key(std::size_t k) const { return {body_i[k], body_j[k]}; }
+    std::size_t size() const { return body_i.size(); }
     void resize(std::size_t n);
   };
   // What a pair law's two bodies bring to the pair passes (each law is one pair of body classes, so
@@ -111,7 +111,8 @@ class ParticleSystem {
 
   void rebuild();
   bool needs_rebuild() const;
-  void pack_motion(long body);  // motion_'s copy of the body's state
+  bool packs_motion() const { return lanes_ == 8; }  // only the 8-lane pass reads motion_
+  void pack_motion(long body);                       // motion_'s copy of the body's state
   void contact_pass();
   void resistance_pass();
   void contact_slot(long k);     // one slot, one lane
