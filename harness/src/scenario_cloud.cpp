@@ -30,48 +30,40 @@ void read_cloud(const Section& root, Case& c) {
   if (!cloud) return;
   cloud->allow_only(kCloudKeys);
   CloudParams& p = c.cloud;
+  solver::CloudSpec& spec = p.spec;
   p.name = cloud->string_or("name", "bead");
-  p.count = cloud->integer("count", kCloudCount);
+  spec.count = cloud->integer("count", kCloudCount);
   p.material = read_material_name(*cloud, c.materials);
   p.density = cloud->number("density", kPositive);
-  p.mean_radius = cloud->number("mean_radius", kPositive);
-  p.radius_std = cloud->number_or("radius_std", kNonNegative, 0.0);
-  p.radius_cutoff = cloud->number_or("radius_cutoff", kNonNegative, 0.0);
-  if (p.radius_std > 0.0 && !cloud->has("radius_cutoff"))
+  spec.mean_radius = cloud->number("mean_radius", kPositive);
+  spec.radius_std = cloud->number_or("radius_std", kNonNegative, 0.0);
+  spec.radius_cutoff = cloud->number_or("radius_cutoff", kNonNegative, 0.0);
+  if (spec.radius_std > 0.0 && !cloud->has("radius_cutoff"))
     cloud->fail_missing("radius_cutoff", "a number > 0 (the normal distribution of radii is cut at mean +- cutoff)");
-  if (p.radius_std > 0.0 && p.radius_cutoff == 0.0)
+  if (spec.radius_std > 0.0 && spec.radius_cutoff == 0.0)
     cloud->fail("radius_cutoff", "expected a number > 0 when radius_std > 0 (else no radius could be drawn)");
-  if (p.radius_cutoff >= p.mean_radius)
+  if (spec.radius_cutoff >= spec.mean_radius)
     cloud->fail("radius_cutoff", fmt::format("expected a cutoff below mean_radius ({}), so that every radius is > 0, got {}",
-                                             format_number(p.mean_radius), format_number(p.radius_cutoff)));
-  if (p.radius_std == 0.0 && p.radius_cutoff > 0.0)
+                                             format_number(spec.mean_radius), format_number(spec.radius_cutoff)));
+  if (spec.radius_std == 0.0 && spec.radius_cutoff > 0.0)
     cloud->fail("radius_cutoff", "expected no cutoff when radius_std is 0 (every sphere has mean_radius)");
-  p.lo = cloud->vec3("lo");
-  p.hi = cloud->vec3("hi");
-  const double largest = p.mean_radius + p.radius_cutoff;
+  spec.lo = cloud->vec3("lo");
+  spec.hi = cloud->vec3("hi");
+  const double largest = spec.mean_radius + spec.radius_cutoff;
   for (int a = 0; a < 3; ++a) {
-    if (p.hi[a] - p.lo[a] <= 2.0 * largest)
+    if (spec.hi[a] - spec.lo[a] <= 2.0 * largest)
       cloud->fail("hi", fmt::format("expected a region wider than the largest sphere, 2 (mean_radius + "
                                     "radius_cutoff), along each axis, got lo = {}, hi = {}",
-                                    format_vector(p.lo), format_vector(p.hi)));
+                                    format_vector(spec.lo), format_vector(spec.hi)));
   }
-  p.seed = static_cast<std::uint64_t>(cloud->integer_or("seed", kSeed, 1));
-  const int attempts = cloud->integer_or("max_attempts", kCheckEvery, 10000);
+  spec.seed = static_cast<std::uint64_t>(cloud->integer_or("seed", kSeed, 1));
+  spec.max_attempts_per_sphere = cloud->integer_or("max_attempts", kCheckEvery, 10000);
 
   for (const BodySpec& b : c.bodies) {
     if (b.name.rfind(p.name + "_", 0) == 0)
       cloud->fail("name", fmt::format("expected a prefix no [bodies.NAME] starts with, got \"{}\" (body \"{}\")",
                                       p.name, b.name));
   }
-  solver::CloudSpec spec;
-  spec.count = p.count;
-  spec.lo = p.lo;
-  spec.hi = p.hi;
-  spec.mean_radius = p.mean_radius;
-  spec.radius_std = p.radius_std;
-  spec.radius_cutoff = p.radius_cutoff;
-  spec.seed = p.seed;
-  spec.max_attempts_per_sphere = attempts;
   solver::Cloud placed;
   try {
     placed = solver::random_cloud(spec);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "demcheck/solver/neighbor.h"
+#include "demcheck/solver/particles.h"
 
 namespace demcheck::solver {
 

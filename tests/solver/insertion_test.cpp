@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "demcheck/solver/insertion.h"
+#include "demcheck/solver/particles.h"
 #include "glass_beads.h"
 
 namespace {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "demcheck/solver/insertion.h"
 #include "demcheck/solver/types.h"
 
 namespace demcheck {
@@ -71,14 +72,9 @@ struct StopWhenSettled {
 // Case::bodies after the [bodies.*] ones as NAME_0, NAME_1, ... Kept for the report.
 struct CloudParams {
   std::string name;                // body name prefix; empty = no cloud
-  long count = 0;
   std::string material;
   double density = 0.0;            // [kg/m^3]: mass = density 4/3 pi r^3
-  double mean_radius = 0.0;        // [m]
-  double radius_std = 0.0;         // [m] of the normal distribution...
-  double radius_cutoff = 0.0;      // [m] ...cut at mean +- cutoff
-  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // [m] the region the spheres lie in
-  std::uint64_t seed = 1;
+  solver::CloudSpec spec;          // count, region, radii, seed: what random_cloud places
   std::size_t first_body = 0;      // index of NAME_0 in Case::bodies
 };
 

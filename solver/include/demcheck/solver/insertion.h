@@ -7,9 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/solver/particles.h"
+#include "demcheck/solver/types.h"
 
 namespace demcheck::solver {
+
+class ParticleSystem;  // particles.h
 
 struct CloudSpec {
   long count = 0;
