@@ -264,7 +264,8 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
     const Truth touching = load<Truth>(slots_.touching, base, lanes);
     // without a coefficient or a touching contact in any lane the torques are zero (the functions
     // give zero lane by lane)
-    TorquePairOf<T> rolling, spinning;
+    RollingResistanceOf<T> rolling;
+    TorquePairOf<T> spinning;
     if (lanes::any(touching)) {
       int copy_i[W], copy_j[W];
       const int* body_i = lane_bodies(slots_.body_i, base, lanes, copy_i);
@@ -293,8 +294,8 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
       const InverseInertiaOf<T> inverse{law_or_gather<T>(one, bodies.inverse_inertia_i, inverse_inertia_, body_i),
                                         law_or_gather<T>(one, bodies.inverse_inertia_j, inverse_inertia_, body_j)};
       if (lanes::any(rolling_friction > T(0.0)))
-        rolling = rolling_torque(g, gather<T>(predicted_spin_, body_i), gather<T>(predicted_spin_, body_j),
-                                 rolling_friction, normal_force, inverse, settings_.dt);
+        rolling = rolling_resistance(g, gather<T>(predicted_spin_, body_i), gather<T>(predicted_spin_, body_j),
+                                     rolling_friction, normal_force, inverse, settings_.dt);
       if (lanes::any(spinning_friction > T(0.0))) {
         // against the angular velocities under every load but this contact's spinning torque
         const V3<T> spin_i = gather<T>(angular_velocity_, body_i), spin_j = gather<T>(angular_velocity_, body_j);
@@ -303,18 +304,18 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
         const V3<T> torque_i = gather<T>(torque, 6, body_i), torque_j = gather<T>(torque, 6, body_j);
         const TruthOf<T> free_i = law_or_gather<T>(one, bodies.free_i, free_lanes_, body_i);
         const TruthOf<T> free_j = law_or_gather<T>(one, bodies.free_j, free_lanes_, body_j);
+        const TorquePairOf<T> on = rolling_torques(g, rolling);
         spinning = spinning_torque(
-            g, predicted_angular_velocity<T>(free_i, spin_i, inverse.body_i, V3<T>(torque_i + rolling.on_i), settings_.dt),
-            predicted_angular_velocity<T>(free_j, spin_j, inverse.body_j, V3<T>(torque_j + rolling.on_j), settings_.dt),
+            g, predicted_angular_velocity<T>(free_i, spin_i, inverse.body_i, V3<T>(torque_i + on.on_i), settings_.dt),
+            predicted_angular_velocity<T>(free_j, spin_j, inverse.body_j, V3<T>(torque_j + on.on_j), settings_.dt),
             spinning_friction, normal_force, inverse, settings_.dt);
       }
     }
     const V3<T> none = lanes::zero<T>();  // +0 where the lane does not touch (particles.cpp)
-    store(slots_.rolling_i, base, lanes, lanes::select(touching, rolling.on_i, none));
-    store(slots_.rolling_j, base, lanes, lanes::select(touching, rolling.on_j, none));
+    store(slots_.rolling_lambda, base, lanes, lanes::select(touching, rolling.lambda, T(0.0)));
+    store(slots_.rolling_axis, base, lanes, lanes::select(touching, rolling.axis, none));
     if (!spins_) continue;  // the spinning fields stay +0
-    store(slots_.spinning_i, base, lanes, lanes::select(touching, spinning.on_i, none));
-    store(slots_.spinning_j, base, lanes, lanes::select(touching, spinning.on_j, none));
+    store(slots_.spinning, base, lanes, lanes::select(touching, spinning.on_i, none));
   }
 }
 

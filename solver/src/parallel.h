@@ -26,25 +26,30 @@ void parallel_for(long count, int threads, Body&& body) {
   for (long k = 0; k < count; ++k) body(k);
 }
 
-// Two independent loops over blocks of work that together hold `items` items, in one parallel
-// region (one fork and one barrier instead of two each) on as many threads as the items pay for:
-// first(0 .. count_first), then second(0 .. count_second), with no barrier between them (they
-// write different items).
-template <class First, class Second>
-void parallel_blocks_then(long count_first, long count_second, long items, int threads, First&& first,
-                          Second&& second) {
-  threads = std::min(static_cast<long>(threads_for(items, threads)), std::max(1L, count_first + count_second));
+// One parallel region for several loops (one fork and join instead of one a loop): `phases()` runs
+// on each thread of a team sized for `items` (or alone, without a region, on one thread), and
+// calls team_for for its loops.
+template <class Phases>
+void in_one_region(long items, int threads, Phases&& phases) {
+  threads = threads_for(items, threads);
   if (threads <= 1) {
-    for (long k = 0; k < count_first; ++k) first(k);
-    for (long k = 0; k < count_second; ++k) second(k);
+    phases();
     return;
   }
 #pragma omp parallel num_threads(threads)
-  {
-#pragma omp for schedule(static) nowait
-    for (long k = 0; k < count_first; ++k) first(k);
+  phases();
+}
+
+// Inside in_one_region: this thread's share of 0 .. count (the same share every call: static), then
+// a barrier unless `wait` is false (the next loop writes other items). Outside a region: every k.
+template <class Body>
+void team_for(long count, Body&& body, bool wait = true) {
+  if (wait) {
 #pragma omp for schedule(static)
-    for (long k = 0; k < count_second; ++k) second(k);
+    for (long k = 0; k < count; ++k) body(k);
+  } else {
+#pragma omp for schedule(static) nowait
+    for (long k = 0; k < count; ++k) body(k);
   }
 }
 

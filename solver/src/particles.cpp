@@ -56,6 +56,7 @@ ParticleSystem::ParticleSystem(std::vector<Body> bodies, Settings settings, Part
   angular_velocity_.resize(n);
   plate_normal_.resize(n, Vec3::UnitZ());
   radius_.resize(n, 0.0);
+  rolling_lever_.resize(n, 0.0);
   mass_.resize(n, 0.0);
   inertia_.resize(n, 0.0);
   inverse_inertia_.resize(n, 0.0);
@@ -76,6 +77,7 @@ ParticleSystem::ParticleSystem(std::vector<Body> bodies, Settings settings, Part
     angular_velocity_[k] = b.angular_velocity;
     plate_normal_[k] = b.plate_normal;
     radius_[k] = b.radius;
+    rolling_lever_[k] = b.shape == Shape::plate ? 0.0 : b.radius;
     mass_[k] = b.mass;
     free_[k] = moves_freely(b);
     moves_[k] = b.shape != Shape::plate && b.motion != Motion::fixed;
@@ -125,12 +127,7 @@ double ParticleSystem::shortest_contact_time() const {
   return shortest;
 }
 
-bool ParticleSystem::needs_rebuild() const {
-  const double largest = detail::parallel_max(static_cast<long>(specs_.size()), threads_, [&](long k) {
-    return (position_[k] - built_at_[k]).squaredNorm();
-  });
-  return std::sqrt(largest) > 0.5 * skin_;
-}
+double ParticleSystem::largest_move() const { return std::sqrt(largest_move_squared_); }
 
 void ParticleSystem::pack_motion(long body) {
   double* block = motion_.data() + 8 * body;
@@ -152,9 +149,10 @@ void ParticleSystem::Slots::resize(std::size_t n) {
   normal_force.assign(n, 0.0);
   sliding.assign(n, 0);
   for (int d = 0; d < 3; ++d)
-    for (std::vector<double>* field : {displacement, normal, tangential_force, force_on_j, torque_i, torque_j, rolling_i,
-                                       rolling_j, spinning_i, spinning_j})
+    for (std::vector<double>* field :
+         {displacement, normal, tangential_force, force_on_j, torque_i, torque_j, rolling_axis, spinning})
       field[d].assign(n, 0.0);
+  rolling_lambda.assign(n, 0.0);
 }
 
 namespace {
@@ -233,6 +231,7 @@ void ParticleSystem::rebuild() {
     body_slots_[fill[slots_.body_j[at]]++] = 2 * at + 1;
   }
   built_at_ = position_;
+  largest_move_squared_ = 0.0;
   ++rebuilds_;
 }
 
@@ -271,7 +270,8 @@ __attribute__((flatten)) void ParticleSystem::contact_slot(long k) {
 }
 
 // run<W, plates>(first chunk, last chunk) over the sphere pairs and the plate contacts, in blocks of
-// chunks (a thread takes runs of neighbouring slots), at the width lanes_, in one parallel region.
+// chunks (a thread takes runs of neighbouring slots), at the width lanes_, as team loops
+// (compute_forces' region).
 template <class Run>
 void ParticleSystem::over_lanes(Run&& run) {
   constexpr long kChunksPerBlock = 16;
@@ -286,17 +286,16 @@ void ParticleSystem::over_lanes(Run&& run) {
       default: run.template operator()<2, of_plates>(first, last); break;
     }
   };
-  detail::parallel_blocks_then(
-      (pair_chunks + kChunksPerBlock - 1) / kChunksPerBlock, (plate_chunks + kChunksPerBlock - 1) / kChunksPerBlock,
-      static_cast<long>(slots_.size()), threads_, [&](long b) { block(std::false_type{}, b); },
-      [&](long b) { block(std::true_type{}, b); });
+  detail::team_for((pair_chunks + kChunksPerBlock - 1) / kChunksPerBlock,
+                   [&](long b) { block(std::false_type{}, b); }, false);  // the plates write other slots
+  detail::team_for((plate_chunks + kChunksPerBlock - 1) / kChunksPerBlock, [&](long b) { block(std::true_type{}, b); });
 }
 
 // The sphere pairs and then the plate contacts `lanes_` at a time (pair_pass.h), or every slot one
 // at a time.
 void ParticleSystem::contact_pass() {
   if (lanes_ == 1) {
-    detail::parallel_for(static_cast<long>(slots_.size()), threads_, [&](long k) { contact_slot(k); });
+    detail::team_for(static_cast<long>(slots_.size()), [&](long k) { contact_slot(k); });
     return;
   }
   over_lanes([&]<int W, bool plates>(long a, long b) { pair_contacts<W, plates>(a, b); });
@@ -306,8 +305,9 @@ void ParticleSystem::contact_pass() {
 // reach under every contact load (see the header for how this differs from System).
 __attribute__((flatten)) void ParticleSystem::resistance_slot(long k) {
   if (!slots_.touching[k]) {
-    for (auto* field : {&slots_.rolling_i, &slots_.rolling_j, &slots_.spinning_i, &slots_.spinning_j})
-      put(*field, k, Vec3::Zero());
+    slots_.rolling_lambda[k] = 0.0;
+    put(slots_.rolling_axis, k, Vec3::Zero());
+    put(slots_.spinning, k, Vec3::Zero());
     return;
   }
   const double dt = settings_.dt;
@@ -326,49 +326,62 @@ __attribute__((flatten)) void ParticleSystem::resistance_slot(long k) {
   const double normal_force = slots_.normal_force[k];
   // Without a coefficient the torques are zero (as rolling.h and spinning.h return): skip the
   // predicted angular velocities they would not read.
-  TorquePair rolling, spinning;
+  RollingResistance rolling;
+  TorquePair spinning;
   if (pair.coefficients.rolling_friction > 0.0 && normal_force != 0.0)
-    rolling = rolling_torque(g, predicted_spin_[i], predicted_spin_[j], pair.coefficients.rolling_friction,
-                             normal_force, inverse, dt);
+    rolling = rolling_resistance(g, predicted_spin_[i], predicted_spin_[j], pair.coefficients.rolling_friction,
+                                 normal_force, inverse, dt);
   if (pair.coefficients.spinning_friction > 0.0 && normal_force != 0.0) {
-    const Vec3 torque_i = loads_[i].torque + rolling.on_i;
-    const Vec3 torque_j = loads_[j].torque + rolling.on_j;
+    const TorquePair on = rolling_torques(g, rolling);
+    const Vec3 torque_i = loads_[i].torque + on.on_i;
+    const Vec3 torque_j = loads_[j].torque + on.on_j;
     spinning = spinning_torque(g, predicted(i, torque_i), predicted(j, torque_j),
                                pair.coefficients.spinning_friction, normal_force, inverse, dt);
   }
-  put(slots_.rolling_i, k, rolling.on_i);
-  put(slots_.rolling_j, k, rolling.on_j);
+  slots_.rolling_lambda[k] = rolling.lambda;
+  put(slots_.rolling_axis, k, rolling.axis);
   if (!spins_) return;  // the spinning fields stay +0
-  put(slots_.spinning_i, k, spinning.on_i);
-  put(slots_.spinning_j, k, spinning.on_j);
+  put(slots_.spinning, k, spinning.on_i);
 }
 
 void ParticleSystem::resistance_pass() {
   if (lanes_ == 1) {
-    detail::parallel_for(static_cast<long>(slots_.size()), threads_, [&](long k) { resistance_slot(k); });
+    detail::team_for(static_cast<long>(slots_.size()), [&](long k) { resistance_slot(k); });
     return;
   }
   over_lanes([&]<int W, bool plates>(long a, long b) { pair_resistance<W, plates>(a, b); });
 }
 
+// One parallel region: the contact pass, each body's force and torque sums, then the rolling and
+// spinning pass and each body's sums of those torques (a team loop each, pass after pass).
 void ParticleSystem::compute_forces() {
-  if (needs_rebuild()) rebuild();
-  contact_pass();
-  const long n = static_cast<long>(specs_.size());
+  if (largest_move() > 0.5 * skin_) rebuild();
+  const long items = std::max(static_cast<long>(slots_.size()), static_cast<long>(specs_.size()));
+  detail::in_one_region(items, threads_, [&] {
+    contact_pass();
+    force_sums();
+    if (!rolls_ && !spins_) return;  // every rolling and spinning field is +0
+    resistance_pass();
+    torque_sums();
+  });
+}
+
+// Each body: gravity, then its contacts in key order (System's order of additions), summed in
+// locals and stored once (a store to loads_ inside the loop would make the compiler reload every
+// array's address after it). A slot that does not touch holds +0 loads and torques, and adding
+// them is adding nothing, to the bit: a sum that starts at +0 never becomes -0 in round-to-nearest
+// (x + y is -0 only when both are -0), and s + (+0) = s - (+0) = s for every other s. So the sums
+// need not ask which slots touch, and equal System's, which adds the touching contacts only.
+// Then the angular velocity each body would reach under these loads (the rolling pass reads it).
+void ParticleSystem::force_sums() {
   const bool gravity_on = time_ >= settings_.gravity_start;
-  // Each body: gravity, then its contacts in key order (System's order of additions), summed in
-  // locals and stored once (a store to loads_ inside the loop would make the compiler reload every
-  // array's address after it). A slot that does not touch holds +0 loads and torques, and adding
-  // them is adding nothing, to the bit: a sum that starts at +0 never becomes -0 in round-to-nearest
-  // (x + y is -0 only when both are -0), and s + (+0) = s - (+0) = s for every other s. So the sums
-  // need not ask which slots touch, and equal System's, which adds the touching contacts only.
   const int* entries = body_slots_.data();
   const double dt = settings_.dt;
   // a body is a slot's i (entry even: -F on j, torque_i) or its j (odd: F, torque_j)
   const double *fx = slots_.force_on_j[0].data(), *fy = slots_.force_on_j[1].data(), *fz = slots_.force_on_j[2].data();
   const double *tix = slots_.torque_i[0].data(), *tiy = slots_.torque_i[1].data(), *tiz = slots_.torque_i[2].data();
   const double *tjx = slots_.torque_j[0].data(), *tjy = slots_.torque_j[1].data(), *tjz = slots_.torque_j[2].data();
-  detail::parallel_for(n, threads_, [&](long k) {
+  detail::team_for(static_cast<long>(specs_.size()), [&](long k) {
     double x = 0.0, y = 0.0, z = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
     if (gravity_on && free_[k]) {
       const Vec3& g = settings_.gravity;
@@ -389,47 +402,57 @@ void ParticleSystem::compute_forces() {
     predicted_spin_[k] =
         predicted_angular_velocity<double>(free_[k], angular_velocity_[k], inverse_inertia_[k], loads_[k].torque, dt);
   });
-  if (rolls_ || spins_) resistance_pass();  // else every rolling and spinning field is +0
-  const double *rix = slots_.rolling_i[0].data(), *riy = slots_.rolling_i[1].data(), *riz = slots_.rolling_i[2].data();
-  const double *rjx = slots_.rolling_j[0].data(), *rjy = slots_.rolling_j[1].data(), *rjz = slots_.rolling_j[2].data();
-  const double *six = slots_.spinning_i[0].data(), *siy = slots_.spinning_i[1].data(),
-               *siz = slots_.spinning_i[2].data();
-  const double *sjx = slots_.spinning_j[0].data(), *sjy = slots_.spinning_j[1].data(),
-               *sjz = slots_.spinning_j[2].data();
-  // (without any spinning coefficient the spinning fields are +0: not read)
-  auto add_torques = [&]<bool spinning>(std::bool_constant<spinning>) {
-    detail::parallel_for(n, threads_, [&](long k) {
+}
+
+// Each body adds its contacts' rolling torques, (-lambda r) u as i and (lambda r) u as j
+// (rolling.h rolling_torques, with this body's r), and their spinning torques, +t as i and -t as j
+// (spinning.h), in key order. A slot without these torques holds lambda = u = t = +0: it adds -0
+// or +0 to a sum that is never -0 (force_sums), which changes no bit. Without any spinning
+// coefficient the spinning fields are +0: not read.
+void ParticleSystem::torque_sums() {
+  const int* entries = body_slots_.data();
+  const double* lambda = slots_.rolling_lambda.data();
+  const double *ux = slots_.rolling_axis[0].data(), *uy = slots_.rolling_axis[1].data(),
+               *uz = slots_.rolling_axis[2].data();
+  const double *sx = slots_.spinning[0].data(), *sy = slots_.spinning[1].data(), *sz = slots_.spinning[2].data();
+  auto add = [&]<bool spinning>(std::bool_constant<spinning>) {
+    detail::team_for(static_cast<long>(specs_.size()), [&](long k) {
+      const double lever = rolling_lever_[k];
       double x = loads_[k].torque.x(), y = loads_[k].torque.y(), z = loads_[k].torque.z();
       for (int at = body_start_[k], end = body_start_[k + 1]; at < end; ++at) {
         const int entry = entries[at];
         const int slot = entry >> 1;
         if ((entry & 1) == 0) {
-          x += rix[slot], y += riy[slot], z += riz[slot];
-          if constexpr (spinning) x += six[slot], y += siy[slot], z += siz[slot];
+          const double scale = -lambda[slot] * lever;
+          x += scale * ux[slot], y += scale * uy[slot], z += scale * uz[slot];
+          if constexpr (spinning) x += sx[slot], y += sy[slot], z += sz[slot];
         } else {
-          x += rjx[slot], y += rjy[slot], z += rjz[slot];
-          if constexpr (spinning) x += sjx[slot], y += sjy[slot], z += sjz[slot];
+          const double scale = lambda[slot] * lever;
+          x += scale * ux[slot], y += scale * uy[slot], z += scale * uz[slot];
+          if constexpr (spinning) x -= sx[slot], y -= sy[slot], z -= sz[slot];
         }
       }
       loads_[k].torque = Vec3(x, y, z);
     });
   };
-  if (spins_) add_torques(std::true_type{});
-  else if (rolls_) add_torques(std::false_type{});
+  if (spins_) add(std::true_type{});
+  else add(std::false_type{});
 }
 
-// Semi-implicit Euler, as System::integrate: v += dt F/m, w += dt T/I, then x += dt v.
+// Semi-implicit Euler, as System::integrate: v += dt F/m, w += dt T/I, then x += dt v; and how far
+// the bodies have moved since the last rebuild (the next compute_forces reads it).
 void ParticleSystem::integrate() {
   const double dt = settings_.dt;
   const long n = static_cast<long>(specs_.size());
-  detail::parallel_for(n, threads_, [&](long k) {
-    if (!moves_[k]) return;
+  largest_move_squared_ = detail::parallel_max(n, threads_, [&](long k) {
+    if (!moves_[k]) return 0.0;
     if (free_[k]) {
       velocity_[k] += dt * loads_[k].force / mass_[k];
       angular_velocity_[k] += sphere_spin_increment(loads_[k].torque, inertia_[k], dt);
     }
     position_[k] += dt * velocity_[k];
     if (packs_motion()) pack_motion(k);
+    return (position_[k] - built_at_[k]).squaredNorm();
   });
   ++steps_;
   time_ = static_cast<double>(steps_) * dt;
@@ -448,8 +471,12 @@ std::vector<ContactRecord> ParticleSystem::contacts() const {
     r.normal_force = (slots_.normal_force[k] - cohesion) * r.normal;
     r.cohesion_force = -cohesion * r.normal;
     r.tangential_force = get(slots_.tangential_force, k);
-    r.rolling_torque = get(slots_.rolling_i, k);
-    r.spinning_torque = get(slots_.spinning_i, k);
+    ContactGeometry g;  // what rolling_torques reads of it
+    g.radius_i = radius_[slots_.body_i[k]];
+    g.radius_j = rolling_lever_[slots_.body_j[k]];
+    g.j_is_plate = plate_[slots_.body_j[k]];
+    r.rolling_torque = rolling_torques(g, RollingResistance{slots_.rolling_lambda[k], get(slots_.rolling_axis, k)}).on_i;
+    r.spinning_torque = get(slots_.spinning, k);
     r.sliding = slots_.sliding[k] != 0;
     out.push_back(r);
   }

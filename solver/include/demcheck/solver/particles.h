@@ -93,10 +93,12 @@ class ParticleSystem {
     std::vector<double> normal_force;  // F_n without cohesion
     std::vector<double> tangential_force[3];
     std::vector<std::int64_t> sliding;  // -1 or 0, as touching
-    // the contact's loads on the bodies, and its rolling and spinning torques; +0 where the slot
-    // does not touch (the per-body sums add every slot: particles.cpp compute_forces)
+    // the contact's loads on the bodies, and its rolling and spinning torques; 0 where the slot
+    // does not touch (the per-body sums add every slot: particles.cpp compute_forces). Rolling is
+    // lambda and u (rolling.h RollingResistance: -lambda r_i u on i, +lambda r_j u on j), spinning
+    // the torque on i (-that on j, spinning.h).
     std::vector<double> force_on_j[3], torque_i[3], torque_j[3];
-    std::vector<double> rolling_i[3], rolling_j[3], spinning_i[3], spinning_j[3];
+    std::vector<double> rolling_lambda, rolling_axis[3], spinning[3];
     PairKey key(std::size_t k) const { return {body_i[k], body_j[k]}; }
     std::size_t size() const { return body_i.size(); }
     void resize(std::size_t n);
@@ -110,11 +112,13 @@ class ParticleSystem {
   };
 
   void rebuild();
-  bool needs_rebuild() const;
+  double largest_move() const;  // since the last rebuild [m]
   bool packs_motion() const { return lanes_ == 8; }  // only the 8-lane pass reads motion_
   void pack_motion(long body);                       // motion_'s copy of the body's state
   void contact_pass();
+  void force_sums();
   void resistance_pass();
+  void torque_sums();
   void contact_slot(long k);     // one slot, one lane
   void resistance_slot(long k);  // one slot, one lane
   // Chunks [first, last) of W contacts of the sphere pairs (slots 0 .. pair_count_) or of the
@@ -141,11 +145,13 @@ class ParticleSystem {
   // loads 8 bodies' blocks and transposes them (lanes.h) instead of gathering 8 components
   std::vector<double> motion_;
   std::vector<double> radius_, mass_, inertia_, inverse_inertia_;
+  std::vector<double> rolling_lever_;  // r of a sphere, 0 for a plate (rolling.h lever_j)
   std::vector<char> free_, plate_;
   std::vector<char> moves_;  // free or prescribed: integrated
   std::vector<std::int64_t> free_lanes_;  // free_ as lane masks (-1 or 0) for the pair passes' gathers
   std::vector<int> spheres_, plates_;
   std::vector<Vec3> built_at_;  // positions at the last rebuild
+  double largest_move_squared_ = 0.0;  // the largest |x - built_at_|^2 [m^2] (integrate finds it)
   std::vector<PairLaw> laws_;
   std::vector<ContactCoefficients> coefficients_;  // laws_[k]'s, as the contact pipeline reads them
   std::vector<LawBodies> law_bodies_;              // laws_[k]'s bodies

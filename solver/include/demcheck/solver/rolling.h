@@ -44,11 +44,21 @@ Vec3Of<T> predicted_angular_velocity(TruthOf<T> responds, const Vec3Of<T>& angul
 // Near rest the torque therefore acts as static rolling resistance (up to mu_r r |F_n|) instead of
 // switching off below a threshold speed, which would let the stored tangential spring roll the
 // sphere back.
+// The magnitude lambda = mu_r |F_n| (or less, by the guard) and the axis u of the rolling torques,
+// both zero where no torque acts: the torques are -lambda r_i u on i and +lambda r_j u on j
+// (rolling_torque). The many-body path stores these four numbers a contact instead of six.
 template <class T>
-TorquePairOf<T> rolling_torque(const ContactGeometryOf<T>& g, const Vec3Of<T>& predicted_angular_velocity_i,
-                               const Vec3Of<T>& predicted_angular_velocity_j, std::type_identity_t<T> rolling_friction,
-                               std::type_identity_t<T> normal_force, const InverseInertiaOf<T>& inverse_inertia,
-                               double dt) {
+struct RollingResistanceOf {
+  T lambda = T(0.0);
+  Vec3Of<T> axis = lanes::zero<T>();
+};
+using RollingResistance = RollingResistanceOf<double>;
+
+template <class T>
+RollingResistanceOf<T> rolling_resistance(const ContactGeometryOf<T>& g, const Vec3Of<T>& predicted_angular_velocity_i,
+                                          const Vec3Of<T>& predicted_angular_velocity_j,
+                                          std::type_identity_t<T> rolling_friction, std::type_identity_t<T> normal_force,
+                                          const InverseInertiaOf<T>& inverse_inertia, double dt) {
   const T lever_j = g.j_is_plate ? T(0.0) : g.radius_j;
   const Vec3Of<T> rolling_velocity = g.radius_i * lanes::cross(predicted_angular_velocity_i, g.normal) -
                                      lever_j * lanes::cross(predicted_angular_velocity_j, g.normal);
@@ -61,10 +71,27 @@ TorquePairOf<T> rolling_torque(const ContactGeometryOf<T>& g, const Vec3Of<T>& p
   const Vec3Of<T> axis = lanes::cross(g.normal, rolling_velocity) * (T(1.0) / speed);
   // no torque without a coefficient, a normal force or a relative rolling
   const TruthOf<T> acts = (rolling_friction > T(0.0)) & (normal_force != T(0.0)) & (speed != T(0.0));
+  return {lanes::select(acts, lambda, T(0.0)), lanes::select(acts, axis, lanes::zero<T>())};
+}
+
+// The torques of a rolling resistance: -lambda r_i u on i, +lambda r_j u on j (+0 where none acts).
+template <class T>
+TorquePairOf<T> rolling_torques(const ContactGeometryOf<T>& g, const RollingResistanceOf<T>& r) {
+  const T lever_j = g.j_is_plate ? T(0.0) : g.radius_j;
+  const TruthOf<T> acts = r.lambda != T(0.0);
   TorquePairOf<T> t;
-  t.on_i = lanes::select(acts, Vec3Of<T>(-lambda * g.radius_i * axis), lanes::zero<T>());
-  t.on_j = lanes::select(acts, Vec3Of<T>(lambda * lever_j * axis), lanes::zero<T>());
+  t.on_i = lanes::select(acts, Vec3Of<T>(-r.lambda * g.radius_i * r.axis), lanes::zero<T>());
+  t.on_j = lanes::select(acts, Vec3Of<T>(r.lambda * lever_j * r.axis), lanes::zero<T>());
   return t;
+}
+
+template <class T>
+TorquePairOf<T> rolling_torque(const ContactGeometryOf<T>& g, const Vec3Of<T>& predicted_angular_velocity_i,
+                               const Vec3Of<T>& predicted_angular_velocity_j, std::type_identity_t<T> rolling_friction,
+                               std::type_identity_t<T> normal_force, const InverseInertiaOf<T>& inverse_inertia,
+                               double dt) {
+  return rolling_torques(g, rolling_resistance(g, predicted_angular_velocity_i, predicted_angular_velocity_j,
+                                               rolling_friction, normal_force, inverse_inertia, dt));
 }
 
 }  // namespace demcheck::solver
