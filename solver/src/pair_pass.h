@@ -299,9 +299,7 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
       if (lanes::any(spinning_friction > T(0.0))) {
         // against the angular velocities under every load but this contact's spinning torque
         const V3<T> spin_i = gather<T>(angular_velocity_, body_i), spin_j = gather<T>(angular_velocity_, body_j);
-        static_assert(sizeof(BodyLoad) == 6 * sizeof(double));
-        const double* torque = loads_.data()->torque.data();
-        const V3<T> torque_i = gather<T>(torque, 6, body_i), torque_j = gather<T>(torque, 6, body_j);
+        const V3<T> torque_i = gather<T>(torque_, body_i), torque_j = gather<T>(torque_, body_j);
         const TruthOf<T> free_i = law_or_gather<T>(one, bodies.free_i, free_lanes_, body_i);
         const TruthOf<T> free_j = law_or_gather<T>(one, bodies.free_j, free_lanes_, body_j);
         const TorquePairOf<T> on = rolling_torques(g, rolling);
@@ -316,6 +314,28 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
     store(slots_.rolling_axis, base, lanes, lanes::select(touching, rolling.axis, none));
     if (!spins_) continue;  // the spinning fields stay +0
     store(slots_.spinning, base, lanes, lanes::select(touching, spinning.on_i, none));
+  }
+}
+
+// Semi-implicit Euler of bodies [W block, W block + W), as integrate_body one by one: their 3 W
+// components, W at a time (a Vec3 array is 3 doubles a body, so W bodies are 3 packs of W
+// components, whatever the axis of each), with each component's m, I and masks.
+template <int W>
+__attribute__((flatten)) void ParticleSystem::integrate_block(long block) {
+  using T = Pack<W>;
+  using Truth = TruthOf<T>;
+  const T dt(settings_.dt);
+  for (long at = 3 * W * block, end = at + 3 * W; at < end; at += W) {
+    const Truth free = Truth::load(component_free_.data() + at), moves = Truth::load(component_moves_.data() + at);
+    double* v = velocity_.data()->data() + at;
+    double* w = angular_velocity_.data()->data() + at;
+    double* x = position_.data()->data() + at;
+    const T force = T::load(force_.data()->data() + at), torque = T::load(torque_.data()->data() + at);
+    const T velocity = lanes::select(free, T(T::load(v) + dt * force / T::load(component_mass_.data() + at)), T::load(v));
+    const T spin = lanes::select(free, T(T::load(w) + dt * torque / T::load(component_inertia_.data() + at)), T::load(w));
+    velocity.store(v);
+    spin.store(w);
+    lanes::select(moves, T(T::load(x) + dt * velocity), T::load(x)).store(x);
   }
 }
 

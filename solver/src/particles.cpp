@@ -64,7 +64,12 @@ ParticleSystem::ParticleSystem(std::vector<Body> bodies, Settings settings, Part
   moves_.resize(n, 0);
   free_lanes_.resize(n, 0);
   plate_.resize(n, 0);
-  loads_.resize(n);
+  force_.resize(n, Vec3::Zero());
+  torque_.resize(n, Vec3::Zero());
+  component_mass_.resize(3 * n, 1.0);
+  component_inertia_.resize(3 * n, 1.0);
+  component_free_.resize(3 * n, 0);
+  component_moves_.resize(3 * n, 0);
   predicted_spin_.resize(n, Vec3::Zero());
   double smallest = kInfinity;
   for (std::size_t k = 0; k < n; ++k) {
@@ -82,12 +87,18 @@ ParticleSystem::ParticleSystem(std::vector<Body> bodies, Settings settings, Part
     free_[k] = moves_freely(b);
     moves_[k] = b.shape != Shape::plate && b.motion != Motion::fixed;
     free_lanes_[k] = free_[k] ? -1 : 0;
+    for (std::size_t d = 3 * k; d < 3 * k + 3; ++d) {
+      component_free_[d] = free_[k] ? -1 : 0;
+      component_moves_[d] = moves_[k] ? -1 : 0;
+      component_mass_[d] = free_[k] ? b.mass : 1.0;  // (1: a body that does not respond divides by nothing)
+    }
     plate_[k] = b.shape == Shape::plate;
     if (plate_[k]) {
       plates_.push_back(static_cast<int>(k));
     } else {
       spheres_.push_back(static_cast<int>(k));
       inertia_[k] = principal_inertia(b).x();
+      if (free_[k]) std::fill_n(component_inertia_.begin() + 3 * k, 3, inertia_[k]);
       // as System::inverse_inertia_scalar
       inverse_inertia_[k] = free_[k] ? 1.0 / principal_inertia(b).minCoeff() : 0.0;
       smallest = std::min(smallest, b.radius);
@@ -333,8 +344,8 @@ __attribute__((flatten)) void ParticleSystem::resistance_slot(long k) {
                                  normal_force, inverse, dt);
   if (pair.coefficients.spinning_friction > 0.0 && normal_force != 0.0) {
     const TorquePair on = rolling_torques(g, rolling);
-    const Vec3 torque_i = loads_[i].torque + on.on_i;
-    const Vec3 torque_j = loads_[j].torque + on.on_j;
+    const Vec3 torque_i = torque_[i] + on.on_i;
+    const Vec3 torque_j = torque_[j] + on.on_j;
     spinning = spinning_torque(g, predicted(i, torque_i), predicted(j, torque_j),
                                pair.coefficients.spinning_friction, normal_force, inverse, dt);
   }
@@ -367,7 +378,7 @@ void ParticleSystem::compute_forces() {
 }
 
 // Each body: gravity, then its contacts in key order (System's order of additions), summed in
-// locals and stored once (a store to loads_ inside the loop would make the compiler reload every
+// locals and stored once (a store to force_ inside the loop would make the compiler reload every
 // array's address after it). A slot that does not touch holds +0 loads and torques, and adding
 // them is adding nothing, to the bit: a sum that starts at +0 never becomes -0 in round-to-nearest
 // (x + y is -0 only when both are -0), and s + (+0) = s - (+0) = s for every other s. So the sums
@@ -398,9 +409,10 @@ void ParticleSystem::force_sums() {
         tx += tjx[slot], ty += tjy[slot], tz += tjz[slot];
       }
     }
-    loads_[k] = {Vec3(x, y, z), Vec3(tx, ty, tz)};
+    force_[k] = Vec3(x, y, z);
+    torque_[k] = Vec3(tx, ty, tz);
     predicted_spin_[k] =
-        predicted_angular_velocity<double>(free_[k], angular_velocity_[k], inverse_inertia_[k], loads_[k].torque, dt);
+        predicted_angular_velocity<double>(free_[k], angular_velocity_[k], inverse_inertia_[k], torque_[k], dt);
   });
 }
 
@@ -418,7 +430,7 @@ void ParticleSystem::torque_sums() {
   auto add = [&]<bool spinning>(std::bool_constant<spinning>) {
     detail::team_for(static_cast<long>(specs_.size()), [&](long k) {
       const double lever = rolling_lever_[k];
-      double x = loads_[k].torque.x(), y = loads_[k].torque.y(), z = loads_[k].torque.z();
+      double x = torque_[k].x(), y = torque_[k].y(), z = torque_[k].z();
       for (int at = body_start_[k], end = body_start_[k + 1]; at < end; ++at) {
         const int entry = entries[at];
         const int slot = entry >> 1;
@@ -432,30 +444,55 @@ void ParticleSystem::torque_sums() {
           if constexpr (spinning) x -= sx[slot], y -= sy[slot], z -= sz[slot];
         }
       }
-      loads_[k].torque = Vec3(x, y, z);
+      torque_[k] = Vec3(x, y, z);
     });
   };
   if (spins_) add(std::true_type{});
   else add(std::false_type{});
 }
 
-// Semi-implicit Euler, as System::integrate: v += dt F/m, w += dt T/I, then x += dt v; and how far
-// the bodies have moved since the last rebuild (the next compute_forces reads it).
-void ParticleSystem::integrate() {
+// Semi-implicit Euler, as System::integrate: v += dt F/m, w += dt T/I, then x += dt v (W bodies at
+// a time, pair_pass.h, or one); and how far the bodies have moved since the last rebuild (the next
+// compute_forces reads it).
+void ParticleSystem::integrate_body(long k) {
+  if (!moves_[k]) return;
   const double dt = settings_.dt;
+  if (free_[k]) {
+    velocity_[k] += dt * force_[k] / mass_[k];
+    angular_velocity_[k] += sphere_spin_increment(torque_[k], inertia_[k], dt);
+  }
+  position_[k] += dt * velocity_[k];
+}
+
+void ParticleSystem::integrate() {
   const long n = static_cast<long>(specs_.size());
-  largest_move_squared_ = detail::parallel_max(n, threads_, [&](long k) {
-    if (!moves_[k]) return 0.0;
-    if (free_[k]) {
-      velocity_[k] += dt * loads_[k].force / mass_[k];
-      angular_velocity_[k] += sphere_spin_increment(loads_[k].torque, inertia_[k], dt);
+  const long width = lanes_, blocks = (n + width - 1) / width;
+  largest_move_squared_ = detail::parallel_max(blocks, threads_, [&](long b) {
+    const long first = b * width, last = std::min(n, first + width);
+    if (last - first < width || width == 1) {
+      for (long k = first; k < last; ++k) integrate_body(k);
+    } else {
+      switch (lanes_) {
+        case 8: integrate_block<8>(b); break;
+        case 4: integrate_block<4>(b); break;
+        default: integrate_block<2>(b); break;
+      }
     }
-    position_[k] += dt * velocity_[k];
-    if (packs_motion()) pack_motion(k);
-    return (position_[k] - built_at_[k]).squaredNorm();
+    double largest = 0.0;
+    for (long k = first; k < last; ++k) {
+      if (packs_motion()) pack_motion(k);
+      largest = std::max(largest, (position_[k] - built_at_[k]).squaredNorm());
+    }
+    return largest;
   });
   ++steps_;
-  time_ = static_cast<double>(steps_) * dt;
+  time_ = static_cast<double>(steps_) * settings_.dt;
+}
+
+std::vector<BodyLoad> ParticleSystem::loads() const {
+  std::vector<BodyLoad> out(specs_.size());
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = {force_[k], torque_[k]};
+  return out;
 }
 
 std::vector<ContactRecord> ParticleSystem::contacts() const {

@@ -60,7 +60,8 @@ class ParticleSystem {
   const Vec3& position(int k) const { return position_[k]; }
   const Vec3& velocity(int k) const { return velocity_[k]; }
   const Vec3& angular_velocity(int k) const { return angular_velocity_[k]; }
-  const std::vector<BodyLoad>& loads() const { return loads_; }
+  BodyLoad body_load(int k) const { return {force_[k], torque_[k]}; }
+  std::vector<BodyLoad> loads() const;
   // The contacts of the last force evaluation, ordered by (body_i, body_j) as System's.
   // Throws std::logic_error without contact details (keep_contact_details).
   std::vector<ContactRecord> contacts() const;
@@ -127,6 +128,10 @@ class ParticleSystem {
   void pair_contacts(long first, long last);
   template <int W, bool plates>
   void pair_resistance(long first, long last);
+  // Semi-implicit Euler of bodies [W block, W block + W): their 3 W components, W at a time.
+  template <int W>
+  void integrate_block(long block);
+  void integrate_body(long k);
   template <class T>
   ContactCoefficientsOf<T> lane_coefficients(long base, int lanes, bool one_law) const;
   bool one_law(long base, int lanes) const;
@@ -149,6 +154,10 @@ class ParticleSystem {
   std::vector<char> free_, plate_;
   std::vector<char> moves_;  // free or prescribed: integrated
   std::vector<std::int64_t> free_lanes_;  // free_ as lane masks (-1 or 0) for the pair passes' gathers
+  // per component of a body's vectors (3 a body, as Vec3 lays them out), for the W-lane integrate:
+  // m, I, and free_ and moves_ as lane masks
+  std::vector<double> component_mass_, component_inertia_;
+  std::vector<std::int64_t> component_free_, component_moves_;
   std::vector<int> spheres_, plates_;
   std::vector<Vec3> built_at_;  // positions at the last rebuild
   double largest_move_squared_ = 0.0;  // the largest |x - built_at_|^2 [m^2] (integrate finds it)
@@ -163,8 +172,8 @@ class ParticleSystem {
   long pair_count_ = 0;              // slots [0, pair_count_) are sphere pairs
   std::vector<int> key_order_;       // every slot, in key order
   std::vector<int> body_start_, body_slots_;  // per body, its slots in key order (slot * 2 + side)
-  std::vector<BodyLoad> loads_;
-  std::vector<Vec3> predicted_spin_;  // each body's angular velocity at the step's end under loads_ (rolling.h)
+  std::vector<Vec3> force_, torque_;  // each body's load of the last force evaluation
+  std::vector<Vec3> predicted_spin_;  // each body's angular velocity at the step's end under it (rolling.h)
   long steps_ = 0, rebuilds_ = 0;
   double time_ = 0.0;
 };
