@@ -71,8 +71,7 @@ Measured run_solver_bench(const lammps::ManySpheres& deck, int threads, int lane
   double seconds = 0.0;
   for (long n = 1; n <= deck.steps; ++n) {
     const auto start = std::chrono::steady_clock::now();
-    system.integrate();
-    system.compute_forces();
+    system.advance();  // integrate, then the forces at the new positions
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (n % deck.thermo_every == 0 || n == deck.steps) sample(n);
   }

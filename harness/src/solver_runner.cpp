@@ -106,8 +106,8 @@ void run_steps(Path& system, const Case& c, RunOutput& out) {
   };
   long end = steps;
   bool settled = false;
-  for (long n = 0; n <= end; ++n) {
-    system.compute_forces();
+  system.compute_forces();
+  for (long n = 0; n <= end; ++n) {  // the forces of step n are evaluated here
     const bool now_settled = !settled && settled_at(n);
     if (now_settled) {
       settled = true;
@@ -115,7 +115,7 @@ void run_steps(Path& system, const Case& c, RunOutput& out) {
     }
     if (n % c.record_every == 0 || n == end || now_settled) out.trajectory.frames.push_back(record(system, launch_time));
     if (n == end) break;
-    system.integrate();
+    system.advance();  // integrate, then the forces of step n + 1
   }
 }
 

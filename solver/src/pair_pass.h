@@ -97,6 +97,7 @@ void store(std::vector<double> (&field)[3], long base, int lanes, const V3<T>& x
 // none of these runs with its own (LawExponents): the constants never decide a result, only speed.
 template <double elastic, double damping, bool divided, double spring, double dashpot>
 struct FixedExponents {
+  static constexpr bool reads_impact_speed = divided;  // else v_o is neither read nor kept
   static bool match(const ContactCoefficients& c) {
     return c.normal.elastic_exponent == elastic && c.normal.damping_exponent == damping &&
            c.normal.damping_divided_by_impact_speed == divided && c.tangential.stiffness_exponent == spring &&
@@ -115,6 +116,7 @@ using HookeExponents = FixedExponents<1.0, 0.0, false, 0.0, 0.0>;
 using HertzExponents = FixedExponents<1.5, 0.25, false, 0.5, 0.25>;
 using FloresExponents = FixedExponents<1.5, 1.5, true, 0.5, 0.25>;
 struct LawExponents {
+  static constexpr bool reads_impact_speed = true;
   template <class T>
   static void apply(ContactCoefficientsOf<T>&) {}
 };
@@ -157,14 +159,16 @@ __attribute__((flatten)) void ParticleSystem::pair_contacts(long first, long las
     ContactStateOf<T> state;
     state.tangential_displacement =
         lanes::select(was_touching, load<T>(slots_.displacement, base, lanes), fresh.tangential_displacement);
-    state.impact_speed = lanes::select(was_touching, load<T>(slots_.impact_speed, base, lanes), fresh.impact_speed);
+    if constexpr (Exponents::reads_impact_speed)
+      state.impact_speed = lanes::select(was_touching, load<T>(slots_.impact_speed, base, lanes), fresh.impact_speed);
     const ContactForcesOf<T> f = contact_forces(law, g, state, settings_);
 
     // contacts that do not appear this step lose their history (SPEC 3); the rest of a slot that
     // does not touch is not read
     store(slots_.touching, base, lanes, touching);
     store(slots_.displacement, base, lanes, lanes::select(touching, state.tangential_displacement, lanes::zero<T>()));
-    store(slots_.impact_speed, base, lanes, lanes::select(touching, state.impact_speed, T(0.0)));
+    if constexpr (Exponents::reads_impact_speed)
+      store(slots_.impact_speed, base, lanes, lanes::select(touching, state.impact_speed, T(0.0)));
     store(slots_.normal, base, lanes, g.normal);
     if (details_ || spins_) store(slots_.overlap, base, lanes, g.overlap);  // read by spinning and the records
     store(slots_.normal_force, base, lanes, f.normal_force);
@@ -209,8 +213,9 @@ BodyKinematicsOf<T> ParticleSystem::kinematics(const int* body) const {
   return {gather<T>(position_, body), gather<T>(velocity_, body), gather<T>(angular_velocity_, body)};
 }
 
-// Whether slots [base, base + lanes) share one law.
+// Whether slots [base, base + lanes) share one law (always, when the system has one).
 inline bool ParticleSystem::one_law(long base, int lanes) const {
+  if (laws_.size() == 1) return true;
   const int* law = slots_.law.data() + base;
   bool same = true;
   for (int l = 1; l < lanes; ++l) same &= law[l] == law[0];
@@ -321,7 +326,7 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
 // components, W at a time (a Vec3 array is 3 doubles a body, so W bodies are 3 packs of W
 // components, whatever the axis of each), with each component's m, I and masks.
 template <int W>
-__attribute__((flatten)) void ParticleSystem::integrate_block(long block) {
+__attribute__((flatten)) void ParticleSystem::integrate_lanes(long block) {
   using T = Pack<W>;
   using Truth = TruthOf<T>;
   const T dt(settings_.dt);

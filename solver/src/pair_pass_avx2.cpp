@@ -6,5 +6,5 @@ template void ParticleSystem::pair_contacts<4, false>(long first, long last);
 template void ParticleSystem::pair_contacts<4, true>(long first, long last);
 template void ParticleSystem::pair_resistance<4, false>(long first, long last);
 template void ParticleSystem::pair_resistance<4, true>(long first, long last);
-template void ParticleSystem::integrate_block<4>(long block);
+template void ParticleSystem::integrate_lanes<4>(long block);
 }  // namespace demcheck::solver

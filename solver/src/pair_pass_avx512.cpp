@@ -6,5 +6,5 @@ template void ParticleSystem::pair_contacts<8, false>(long first, long last);
 template void ParticleSystem::pair_contacts<8, true>(long first, long last);
 template void ParticleSystem::pair_resistance<8, false>(long first, long last);
 template void ParticleSystem::pair_resistance<8, true>(long first, long last);
-template void ParticleSystem::integrate_block<8>(long block);
+template void ParticleSystem::integrate_lanes<8>(long block);
 }  // namespace demcheck::solver

@@ -6,5 +6,5 @@ template void ParticleSystem::pair_contacts<2, false>(long first, long last);
 template void ParticleSystem::pair_contacts<2, true>(long first, long last);
 template void ParticleSystem::pair_resistance<2, false>(long first, long last);
 template void ParticleSystem::pair_resistance<2, true>(long first, long last);
-template void ParticleSystem::integrate_block<2>(long block);
+template void ParticleSystem::integrate_lanes<2>(long block);
 }  // namespace demcheck::solver

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 
+#include <omp.h>
+
 namespace demcheck::solver::detail {
 
 constexpr long kMinItemsPerThread = 256;
@@ -51,6 +53,20 @@ void team_for(long count, Body&& body, bool wait = true) {
 #pragma omp for schedule(static) nowait
     for (long k = 0; k < count; ++k) body(k);
   }
+}
+
+// Inside in_one_region: the max over k of value(k) on this thread's share of 0 .. count, kept in
+// partial[thread], then the max of every thread's (exact: it does not depend on the split), to every
+// thread. Outside a region: the max over every k. partial has a slot per thread of the team.
+template <class Value>
+double team_max(long count, double* partial, Value&& value) {
+  double largest = 0.0;
+#pragma omp for schedule(static) nowait
+  for (long k = 0; k < count; ++k) largest = std::max(largest, value(k));
+  partial[omp_get_thread_num()] = largest;
+#pragma omp barrier
+  for (int t = 0; t < omp_get_num_threads(); ++t) largest = std::max(largest, partial[t]);
+  return largest;
 }
 
 // max over k of value(k); the maximum is exact, so the result does not depend on `threads`.

@@ -367,14 +367,41 @@ void ParticleSystem::resistance_pass() {
 // spinning pass and each body's sums of those torques (a team loop each, pass after pass).
 void ParticleSystem::compute_forces() {
   if (largest_move() > 0.5 * skin_) rebuild();
-  const long items = std::max(static_cast<long>(slots_.size()), static_cast<long>(specs_.size()));
-  detail::in_one_region(items, threads_, [&] {
-    contact_pass();
-    force_sums();
-    if (!rolls_ && !spins_) return;  // every rolling and spinning field is +0
-    resistance_pass();
-    torque_sums();
+  detail::in_one_region(team_items(), threads_, [&] { force_passes(); });
+}
+
+void ParticleSystem::force_passes() {
+  contact_pass();
+  force_sums();
+  if (!rolls_ && !spins_) return;  // every rolling and spinning field is +0
+  resistance_pass();
+  torque_sums();
+}
+
+long ParticleSystem::team_items() const {
+  return std::max(static_cast<long>(slots_.size()), static_cast<long>(specs_.size()));
+}
+
+// integrate() then compute_forces(), in one parallel region unless the list must be rebuilt between
+// them (rebuild runs alone): every thread sees the largest move after the integration.
+void ParticleSystem::advance() {
+  ++steps_;  // the force passes read the new time (gravity_start); integrate does not
+  time_ = static_cast<double>(steps_) * settings_.dt;
+  std::vector<double> partial(static_cast<std::size_t>(std::max(1, threads_)), 0.0);
+  bool rebuild_due = false;
+  detail::in_one_region(team_items(), threads_, [&] {
+    const double largest = detail::team_max(integrate_blocks(), partial.data(), [&](long b) { return integrate_block(b); });
+    if (std::sqrt(largest) > 0.5 * skin_) {
+#pragma omp single nowait
+      rebuild_due = true;
+      return;  // every thread: the passes run after the rebuild
+    }
+    force_passes();
   });
+  largest_move_squared_ = *std::max_element(partial.begin(), partial.end());
+  if (!rebuild_due) return;
+  rebuild();
+  detail::in_one_region(team_items(), threads_, [&] { force_passes(); });
 }
 
 // Each body: gravity, then its contacts in key order (System's order of additions), summed in
@@ -464,27 +491,33 @@ void ParticleSystem::integrate_body(long k) {
   position_[k] += dt * velocity_[k];
 }
 
-void ParticleSystem::integrate() {
+long ParticleSystem::integrate_blocks() const { return (static_cast<long>(specs_.size()) + lanes_ - 1) / lanes_; }
+
+// Bodies [b lanes_, b lanes_ + lanes_): W at a time (a short last block one by one); then their
+// motion blocks, and the largest squared move since the rebuild among them.
+double ParticleSystem::integrate_block(long b) {
   const long n = static_cast<long>(specs_.size());
-  const long width = lanes_, blocks = (n + width - 1) / width;
-  largest_move_squared_ = detail::parallel_max(blocks, threads_, [&](long b) {
-    const long first = b * width, last = std::min(n, first + width);
-    if (last - first < width || width == 1) {
-      for (long k = first; k < last; ++k) integrate_body(k);
-    } else {
-      switch (lanes_) {
-        case 8: integrate_block<8>(b); break;
-        case 4: integrate_block<4>(b); break;
-        default: integrate_block<2>(b); break;
-      }
+  const long first = b * lanes_, last = std::min(n, first + lanes_);
+  if (last - first < lanes_ || lanes_ == 1) {
+    for (long k = first; k < last; ++k) integrate_body(k);
+  } else {
+    switch (lanes_) {
+      case 8: integrate_lanes<8>(b); break;
+      case 4: integrate_lanes<4>(b); break;
+      default: integrate_lanes<2>(b); break;
     }
-    double largest = 0.0;
-    for (long k = first; k < last; ++k) {
-      if (packs_motion()) pack_motion(k);
-      largest = std::max(largest, (position_[k] - built_at_[k]).squaredNorm());
-    }
-    return largest;
-  });
+  }
+  double largest = 0.0;
+  for (long k = first; k < last; ++k) {
+    if (packs_motion()) pack_motion(k);
+    largest = std::max(largest, (position_[k] - built_at_[k]).squaredNorm());
+  }
+  return largest;
+}
+
+void ParticleSystem::integrate() {
+  largest_move_squared_ =
+      detail::parallel_max(integrate_blocks(), threads_, [&](long b) { return integrate_block(b); });
   ++steps_;
   time_ = static_cast<double>(steps_) * settings_.dt;
 }

@@ -221,6 +221,35 @@ TEST(ParticleSystem, EveryPairWidthGivesTheBitsOfOneAtATime) {
 }
 
 // Without contact details the bodies move the same, to the bit; only contacts() is unavailable.
+// advance() (integrate and compute_forces in one parallel region, leaving it for a rebuild) gives
+// the bits of the two calls, through many rebuilds, on 2 threads against 1.
+TEST(ParticleSystem, AdvanceGivesTheBitsOfIntegrateThenComputeForces) {
+  std::vector<Body> bodies = random_cloud(1500, 13, true);
+  for (Body& b : bodies) b.velocity *= 10.0;  // 0.5 m/s against a 2e-5 m skin: a rebuild every few steps
+  ParticleSystem separate(bodies, hertz_settings(), {1, 2e-5});
+  ParticleSystem advanced(bodies, hertz_settings(), {2, 2e-5});
+  separate.compute_forces();
+  advanced.compute_forces();
+  const std::size_t first_contacts = advanced.sphere_contacts();
+  for (int n = 0; n < 200; ++n) {
+    separate.integrate();
+    separate.compute_forces();
+    advanced.advance();
+    ASSERT_EQ(separate.time(), advanced.time());
+    ASSERT_EQ(separate.rebuilds(), advanced.rebuilds()) << "step " << n;
+  }
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const int b = static_cast<int>(k);
+    ASSERT_EQ(separate.position(b), advanced.position(b)) << k;
+    ASSERT_EQ(separate.velocity(b), advanced.velocity(b)) << k;
+    ASSERT_EQ(separate.angular_velocity(b), advanced.angular_velocity(b)) << k;
+    ASSERT_EQ(separate.body_load(b).force, advanced.body_load(b).force) << k;
+    ASSERT_EQ(separate.body_load(b).torque, advanced.body_load(b).torque) << k;
+  }
+  EXPECT_GT(advanced.rebuilds(), 20);
+  EXPECT_GT(first_contacts, 1000u);  // a crowded cloud: every pass has work for both threads
+}
+
 TEST(ParticleSystem, ContactDetailsChangeNoBit) {
   const std::vector<Body> bodies = random_cloud(600, 31, true);
   ParticleSystem kept(bodies, hertz_settings()), bare(bodies, hertz_settings());

@@ -49,6 +49,9 @@ class ParticleSystem {
   }
   void compute_forces();
   void integrate();
+  // integrate() then compute_forces() (the same bits), in one parallel region when no rebuild falls
+  // between them.
+  void advance();
   void launch(int body, const Vec3& velocity, const Vec3& angular_velocity) {
     velocity_[body] = velocity;
     angular_velocity_[body] = angular_velocity;
@@ -130,8 +133,12 @@ class ParticleSystem {
   void pair_resistance(long first, long last);
   // Semi-implicit Euler of bodies [W block, W block + W): their 3 W components, W at a time.
   template <int W>
-  void integrate_block(long block);
+  void integrate_lanes(long block);
   void integrate_body(long k);
+  long integrate_blocks() const;
+  double integrate_block(long block);  // integrates; returns the largest squared move of its bodies
+  void force_passes();                 // team loops, inside one region
+  long team_items() const;             // what the region's team is sized for
   template <class T>
   ContactCoefficientsOf<T> lane_coefficients(long base, int lanes, bool one_law) const;
   bool one_law(long base, int lanes) const;

@@ -55,6 +55,11 @@ class System {
   // forces evaluated on it.
   void compute_forces();
   void integrate();
+  // The second stage of a step, then the first of the next (as ParticleSystem::advance).
+  void advance() {
+    integrate();
+    compute_forces();
+  }
 
   // Gives a body a new velocity and angular velocity (a launch after settling).
   void launch(int body, const Vec3& velocity, const Vec3& angular_velocity) {
