@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 #if defined(__SSE2__)
 #include <immintrin.h>
@@ -58,13 +59,17 @@ struct Pack {
   raw v;
 
   Pack() : v{} {}
-  Pack(double s) {  // NOLINT: a constant broadcast to every lane (keeps the sign of -0.0)
-    for (int k = 0; k < W; ++k) v[k] = s;
-  }
+  // NOLINTNEXTLINE: a constant broadcast to every lane (keeps the sign of -0.0), as one vector
+  // literal {s, s, ...}: one broadcast instruction, where lane-by-lane stores built it in memory
+  Pack(double s) : v(splat(s, std::make_index_sequence<W>{})) {}
   static Pack from_raw(raw r) {
     Pack p;
     p.v = r;
     return p;
+  }
+  template <std::size_t... lane>
+  static raw splat(double s, std::index_sequence<lane...>) {
+    return raw{((void)lane, s)...};
   }
   double operator[](int k) const { return v[k]; }
   void set(int k, double s) { v[k] = s; }
@@ -117,8 +122,10 @@ struct Mask {
     return k;
   }
   Mask() : m{} {}
-  Mask(bool b) {  // NOLINT: a uniform truth value
-    for (int k = 0; k < W; ++k) m[k] = b ? -1 : 0;
+  Mask(bool b) : m(splat(b ? -1 : 0, std::make_index_sequence<W>{})) {}  // NOLINT: a uniform truth value
+  template <std::size_t... lane>
+  static typename Pack<W>::bits splat(std::int64_t s, std::index_sequence<lane...>) {
+    return typename Pack<W>::bits{((void)lane, s)...};
   }
   bool operator[](int k) const { return m[k] != 0; }
   static Mask load(const std::int64_t* p) {
@@ -264,8 +271,25 @@ template <class T>
 T norm(const V3<T>& a) {
   return sqrt(dot(a, a));
 }
+// Whether some lane is true: one test instruction where the target has it.
 template <int W>
 bool any(Mask<W> c) {
+#if defined(__AVX512F__)
+  if constexpr (W == 8) {
+    const __m512i m = reinterpret_cast<const __m512i&>(c.m);
+    return _mm512_test_epi64_mask(m, m) != 0;
+  }
+#endif
+#if defined(__AVX__)
+  if constexpr (W == 4) {
+    const __m256i m = reinterpret_cast<const __m256i&>(c.m);
+    return _mm256_testz_si256(m, m) == 0;
+  }
+#endif
+  if constexpr (W == 2) {
+    const __m128i m = reinterpret_cast<const __m128i&>(c.m);
+    return _mm_movemask_pd(_mm_castsi128_pd(m)) != 0;
+  }
   for (int k = 0; k < W; ++k)
     if (c.m[k]) return true;
   return false;
