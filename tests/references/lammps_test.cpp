@@ -217,6 +217,55 @@ TEST(LammpsRun, RealLmpHonoursRestitutionForHooke) {
   EXPECT_NEAR(o.values.at("e_out"), ours.values.at("e_out"), 1e-5);
 }
 
+// A settling bed is a container: a fix wall/gran per plate on every atom, on the side the bed lies,
+// and [stop] as fix halt at the kinetic-energy threshold from min_time on; other cases with several
+// plates, tilted walls or twisting between spheres say why they are not mapped.
+TEST(LammpsMapping, ASettlingBedIsAContainerOfAxisAlignedWalls) {
+  const Case bed = scenario("8_settling.toml").cases.front();
+  ASSERT_EQ(unavailable_reason(bed), "");
+  const std::string deck = make_deck({bed}, Mapping::workaround);
+  for (const char* wall : {"zplane 0 NULL\n", "xplane 0 NULL\n", "xplane NULL 0.006\n", "yplane 0 NULL\n",
+                           "yplane NULL 0.006\n"})
+    EXPECT_NE(deck.find(wall), std::string::npos) << wall;
+  std::size_t walls = 0;
+  for (std::size_t at = deck.find("fix container_"); at != std::string::npos; at = deck.find("fix container_", at + 1))
+    ++walls;
+  EXPECT_EQ(walls, 5u);
+  EXPECT_NE(deck.find("run 10000\nfix settled all halt 500 v_kinetic_energy < 1e-09 error continue\nrun 290000\n"),
+            std::string::npos);  // min_time 0.02 s = 10000 steps of 2 us; duration 0.6 s
+  EXPECT_EQ(deck.find("f_wall_"), std::string::npos);  // no wall contact columns: none is read back
+
+  Case tilted = bed;
+  for (BodySpec& b : tilted.bodies)
+    if (b.name == "wall_x0") b.normal = Vec3(1.0, 1.0, 0.0);
+  EXPECT_NE(unavailable_reason(tilted).find("axis-aligned"), std::string::npos);
+  Case not_a_bed = bed;
+  not_a_bed.kind = TestKind::normal_impact;
+  EXPECT_NE(unavailable_reason(not_a_bed).find("settling bed only"), std::string::npos);
+  Case twisting = bed;
+  twisting.materials.at("glass").spinning_friction = 0.1;
+  EXPECT_NE(unavailable_reason(twisting).find("twisting"), std::string::npos);
+}
+
+// The real `lmp` settles a small bed (the scenario's first 40 beads) and its box carries the bed's
+// weight, the closed form of test 8 (container_load_ratio 1 within the scenario's 1e-2).
+TEST(LammpsRun, RealLmpSettlesABedAndTheBoxCarriesItsWeight) {
+  if (!real_lmp_available()) GTEST_SKIP() << "lmp not in PATH";
+  Case bed = scenario("8_settling.toml").cases.front();
+  std::vector<BodySpec> kept;
+  int beads = 0;
+  for (const BodySpec& b : bed.bodies)
+    if (b.shape == Shape::plate || beads++ < 40) kept.push_back(b);
+  bed.bodies = kept;
+  const auto out = reference_code(Mapping::workaround).run_group({bed}, {temp_dir("settling").string(), 120.0});
+  ASSERT_EQ(out[0].status, "ok") << out[0].log;
+  const Observables o = extract_observables(bed, out[0].trajectory);
+  EXPECT_LT(o.values.at("settle_time"), bed.duration);
+  EXPECT_NEAR(o.values.at("container_load_ratio"), 1.0, 1e-2);
+  EXPECT_EQ(o.values.at("escaped"), 0.0);
+  EXPECT_GT(o.values.at("coordination_number"), 1.0);
+}
+
 // Test 4 asks for every step; the deck dumps every 10th with a per-step stick average. The results
 // must be those of per-step frames: slid_throughout, e_t and omega' on angles either side of the
 // onset (61.0 deg for Hooke), against the same deck forced to dump every step (no thinning when the

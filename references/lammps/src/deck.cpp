@@ -16,6 +16,9 @@ namespace {
 constexpr double kPi = detail::kPi;
 constexpr double kSkinPerRadius = 0.1;
 constexpr double kDomainMargin = 2.0;  // [m] around every body; `boundary m m m` grows it as needed
+// Around a container's atoms and walls, in its largest bead diameters: a margin of metres around
+// millimetre beads would ask LAMMPS for more atom-sorting bins than it allows.
+constexpr double kContainerMarginDiameters = 4.0;
 
 // Shortest text that reads back to the same double.
 std::string g17(double v) { return fmt::format("{}", v); }
@@ -64,10 +67,19 @@ void write_block(std::ostringstream& deck, const std::vector<Case>& group, const
     lo = lo.cwiseMin(position(a));
     hi = hi.cwiseMax(position(a));
   }
-  double smallest_radius = 1e300;
-  for (const AtomRef& a : block.atoms) smallest_radius = std::min(smallest_radius, group[a.case_index].bodies[a.body].radius);
-  lo.array() -= kDomainMargin;
-  hi.array() += kDomainMargin;
+  double smallest_radius = 1e300, largest_radius = 0.0;
+  for (const AtomRef& a : block.atoms) {
+    smallest_radius = std::min(smallest_radius, group[a.case_index].bodies[a.body].radius);
+    largest_radius = std::max(largest_radius, group[a.case_index].bodies[a.body].radius);
+  }
+  for (const detail::ContainerWall& w : block.container) {
+    const int axis = w.axis - 'x';
+    lo[axis] = std::min(lo[axis], w.position);
+    hi[axis] = std::max(hi[axis], w.position);
+  }
+  const double margin = block.container.empty() ? kDomainMargin : kContainerMarginDiameters * 2.0 * largest_radius;
+  lo.array() -= margin;
+  hi.array() += margin;
 
   if (b > 0) deck << "\nclear\n";
   deck << fmt::format("# ---- block {}: {} case(s)\n", b, block.cases.size());
@@ -104,6 +116,12 @@ void write_block(std::ostringstream& deck, const std::vector<Case>& group, const
     deck << fmt::format("fix wall_{0} wall_{0} wall/gran granular {1} zplane {2} NULL contacts\n", w + 1,
                         block.walls[w].coefficients, g17(block.walls[w].height));
   }
+  for (std::size_t w = 0; w < block.container.size(); ++w) {
+    const detail::ContainerWall& wall = block.container[w];
+    const std::string at = g17(wall.position);
+    deck << fmt::format("fix container_{} all wall/gran granular {} {}plane {} {}\n", w + 1, wall.coefficients,
+                        wall.axis, wall.below ? at : "NULL", wall.below ? "NULL" : at);
+  }
   deck << "fix integrate all nve/sphere\n";
   deck << fmt::format("timestep {}\n", g17(first.dt));
   deck << "thermo 0\n";
@@ -135,7 +153,9 @@ void write_block(std::ostringstream& deck, const std::vector<Case>& group, const
     deck << "reset_timestep 0\n";
   }
   launch();
-  const int every = detail::frame_every(block, group);
+  // a settling bed: a frame at every check of [stop], so that its settled frame is one of them
+  const bool settles = !block.container.empty() && first.stop.enabled;
+  const int every = settles ? first.stop.check_every : detail::frame_every(block, group);
   const bool thinned = every != first.record_every;
   if (thinned) stick_fixes(deck, block);
   deck << fmt::format("dump atoms all custom {} atoms_{}.dump {}\n", every, b, atom_columns(block, thinned));
@@ -146,10 +166,26 @@ void write_block(std::ostringstream& deck, const std::vector<Case>& group, const
     deck << "compute pair_force all pair/local dist fx fy fz\n";
     deck << fmt::format("dump pairs all local {} pairs_{}.dump c_pair_atoms[1] c_pair_atoms[2] c_pair_force[1] "
                         "c_pair_force[2] c_pair_force[3] c_pair_force[4]\n",
-                        first.record_every, b);
+                        settles ? every : first.record_every, b);
     deck << "dump_modify pairs format float %.12g\n";
   }
-  if (gravity_steps > 0) {
+  if (settles) {
+    // [stop]: no check before min_time (the cloud starts at rest); then fix halt at the first check
+    // below the threshold, and the hold window after it, within the duration.
+    const long check = first.stop.check_every;
+    const long first_check = (std::lround(std::ceil(first.stop.min_time / first.dt)) + check - 1) / check * check;
+    const long before = std::min(steps, first_check);
+    const long hold = std::lround(first.stop.hold_time / first.dt);
+    deck << "compute ke_translation all ke\ncompute ke_rotation all erotate/sphere\n";
+    deck << "variable kinetic_energy equal c_ke_translation+c_ke_rotation\n";
+    deck << fmt::format("run {}\n", before);
+    deck << fmt::format("fix settled all halt {} v_kinetic_energy < {} error continue\n", check,
+                        g17(first.stop.kinetic_energy));
+    deck << fmt::format("run {}\n", steps - before);
+    deck << "unfix settled\n";
+    deck << fmt::format("# the hold window: min({0}, {1} - step) (LAMMPS has no min())\n", hold, steps);
+    deck << fmt::format("run $(({0}+({1}-step)-abs({0}-({1}-step)))/2)\n", hold, steps);
+  } else if (gravity_steps > 0) {
     deck << "# gravity switched on at gravity_start after the launch\n";
     deck << fmt::format("run {}\n", gravity_steps);
     gravity_fixes();
@@ -157,6 +193,25 @@ void write_block(std::ostringstream& deck, const std::vector<Case>& group, const
   } else {
     deck << fmt::format("run {}\n", steps);
   }
+}
+
+// A case of several plates (deck.cpp maps it as a container: a fix wall/gran per plate on every atom,
+// no wall contact dumped): a settling bed, whose observables read positions, velocities and spins
+// only, and the sphere pairs (no contact torques, no sphere-plate contacts).
+std::string container_unavailable_reason(const Case& c) {
+  if (c.kind != TestKind::settling)
+    return "more than one plate is mapped for a settling bed only (its wall contacts are not dumped)";
+  if (c.settle_time > 0.0 || c.gravity_start > 0.0) return "a settling bed with [settle] or a delayed gravity is not mapped";
+  for (const BodySpec& b : c.bodies) {
+    if (b.shape == Shape::box) return "LAMMPS granular has no box particle (spheres only)";
+    if (b.shape == Shape::sphere && b.motion != Motion::free) return "fixed or prescribed spheres are not mapped by this adapter";
+    if (b.shape != Shape::plate) continue;
+    const Vec3 n = b.normal.normalized();
+    if (n.cwiseAbs().maxCoeff() != 1.0) return "this adapter maps axis-aligned walls only (fix wall/gran xplane, yplane, zplane)";
+  }
+  for (const auto& [name, m] : c.materials)
+    if (m.spinning_friction > 0.0) return "twisting between two spheres is not mapped by this adapter";
+  return "";
 }
 
 }  // namespace
@@ -178,6 +233,7 @@ std::string unavailable_reason(const Case& c) {
     if (m.cohesion.model == CohesionModel::dmt)
       return "LAMMPS dmt pull-off is 2 pi gamma R (linear in R), ours C_2 sqrt(R): not mapped";
   }
+  if (detail::is_container(c)) return container_unavailable_reason(c);
   int plates = 0, spheres = 0;
   for (const BodySpec& b : c.bodies) {
     if (b.shape == Shape::box) return "LAMMPS granular has no box particle (spheres only)";

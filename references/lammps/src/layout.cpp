@@ -31,6 +31,38 @@ double reach(const Case& c) {
 
 }  // namespace
 
+bool is_container(const Case& c) {
+  return std::count_if(c.bodies.begin(), c.bodies.end(), [](const BodySpec& b) { return b.shape == Shape::plate; }) > 1;
+}
+
+namespace {
+
+// The walls of a container case. The coefficients are those of the bead with the smallest moment of
+// inertia against the wall: they are the same for every bead (E*, e, mu of the two materials) but
+// for the rolling spring, which is there for stability only (mapping.cpp: its Coulomb limit
+// mu_r |F_n| r_i / R_eff = mu_r against a wall is what acts); the smallest bead's spring is the
+// softest, so no bead's spring is stiffer than it was designed for.
+std::vector<ContainerWall> container_walls(const Case& c, Mapping mapping) {
+  const BodySpec* smallest = nullptr;
+  for (const BodySpec& b : c.bodies)
+    if (b.shape == Shape::sphere &&
+        (smallest == nullptr || b.mass * b.radius * b.radius < smallest->mass * smallest->radius * smallest->radius))
+      smallest = &b;
+  std::vector<ContainerWall> walls;
+  if (smallest == nullptr) return walls;
+  for (const BodySpec& p : c.bodies) {
+    if (p.shape != Shape::plate) continue;
+    const Vec3 n = p.normal.normalized();
+    int axis = 0;
+    n.cwiseAbs().maxCoeff(&axis);
+    walls.push_back({static_cast<char>('x' + axis), n[axis] > 0.0, p.position[axis],
+                     contact_coefficients(c, *smallest, p, true, mapping)});
+  }
+  return walls;
+}
+
+}  // namespace
+
 Vec3 case_offset(double spacing, std::size_t slot) { return Vec3(0.0, spacing * static_cast<double>(slot), 0.0); }
 
 Layout make_layout(const std::vector<Case>& group, Mapping mapping) {
@@ -44,6 +76,26 @@ Layout make_layout(const std::vector<Case>& group, Mapping mapping) {
   };
   for (std::size_t k = 0; k < group.size(); ++k) {
     const Case& c = group[k];
+    if (is_container(c)) {  // alone in a block: its walls act on all of the block's atoms
+      flush();
+      block.cases.push_back(k);
+      block.gravities.push_back({c.gravity, {}});
+      block.container = container_walls(c, mapping);
+      for (std::size_t b = 0; b < c.bodies.size(); ++b) {
+        if (c.bodies[b].shape != Shape::sphere) continue;
+        AtomRef atom;
+        atom.id = static_cast<int>(block.atoms.size()) + 1;
+        atom.type = atom.id;  // one type per sphere: pair coefficients per body pair
+        atom.case_index = k;
+        atom.body = static_cast<int>(b);
+        block.atoms.push_back(atom);
+        block.gravities.front().atoms.push_back(atom.id);
+        block.wall_of_atom.push_back(-1);
+      }
+      block.has_pairs = block.atoms.size() > 1;
+      flush();
+      continue;
+    }
     const int plate = plate_of(c);
     // The wall and gravity fixes this case needs; a new block once the groups would run out.
     std::vector<std::string> wall_texts;

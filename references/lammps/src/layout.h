@@ -19,6 +19,15 @@ struct WallFix {
   std::vector<int> atoms;
   std::vector<double> frictions;  // mu of each atom's contact with the wall (mixed), in atom order
 };
+// A wall of a container (a case with more than one plate: a settling bed), acting on every atom of
+// its block: `fix wall/gran granular <coefficients> <axis>plane <position> NULL` when the bed lies on
+// the + side of it (`below`), `NULL <position>` when on the - side. Its contacts are not dumped.
+struct ContainerWall {
+  char axis = 'z';
+  bool below = true;
+  double position = 0.0;
+  std::string coefficients;
+};
 struct GravityFix {
   Vec3 gravity = Vec3::Zero();
   std::vector<int> atoms;
@@ -27,6 +36,7 @@ struct Block {
   std::vector<std::size_t> cases;  // indices into the group
   std::vector<AtomRef> atoms;      // id order; AtomRef::case_index indexes the group
   std::vector<WallFix> walls;
+  std::vector<ContainerWall> container;  // a container case is alone in its block
   std::vector<GravityFix> gravities;
   std::vector<int> wall_of_atom;   // index into walls per atom (id - 1), -1 = none
   bool has_pairs = false;          // a case with two spheres: dump the pair forces
@@ -38,6 +48,9 @@ struct Layout {
 };
 
 Layout make_layout(const std::vector<Case>& group, Mapping mapping);
+
+// A case of more than one plate: a container, its walls axis-aligned (unavailable_reason).
+bool is_container(const Case& c);
 
 // The offset of case position `slot` within its block.
 Vec3 case_offset(double spacing, std::size_t slot);
