@@ -69,11 +69,13 @@ Measured run_solver_bench(const lammps::ManySpheres& deck, int threads, int lane
   system.compute_forces();
   sample(0);
   double seconds = 0.0;
-  for (long n = 1; n <= deck.steps; ++n) {
+  for (long n = 0; n < deck.steps;) {  // a thermo row every thermo_every steps and at the end
+    const long batch = std::min<long>(deck.thermo_every, deck.steps - n);
     const auto start = std::chrono::steady_clock::now();
-    system.advance();  // integrate, then the forces at the new positions
+    system.advance(batch);  // integrate, then the forces at the new positions, batch times
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (n % deck.thermo_every == 0 || n == deck.steps) sample(n);
+    n += batch;
+    sample(n);
   }
   m.seconds = seconds;
   // the system's own memory at its largest (the list and the slots are sized at the last rebuild)

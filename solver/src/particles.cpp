@@ -384,24 +384,42 @@ long ParticleSystem::team_items() const {
 
 // integrate() then compute_forces(), in one parallel region unless the list must be rebuilt between
 // them (rebuild runs alone): every thread sees the largest move after the integration.
-void ParticleSystem::advance() {
-  ++steps_;  // the force passes read the new time (gravity_start); integrate does not
-  time_ = static_cast<double>(steps_) * settings_.dt;
+void ParticleSystem::advance(long steps) {
   std::vector<double> partial(static_cast<std::size_t>(std::max(1, threads_)), 0.0);
-  bool rebuild_due = false;
-  detail::in_one_region(team_items(), threads_, [&] {
-    const double largest = detail::team_max(integrate_blocks(), partial.data(), [&](long b) { return integrate_block(b); });
-    if (std::sqrt(largest) > 0.5 * skin_) {
+  for (long done = 0; done < steps;) {
+    long completed = 0;  // steps integrated in this region
+    bool rebuild_due = false;
+    detail::in_one_region(team_items(), threads_, [&] {
+      for (long n = done; n < steps; ++n) {
+        // the force passes read the new time (gravity_start); integrate does not. The last pass
+        // of the step before ended with a barrier, and team_max has one before the passes.
+#pragma omp master
+        {
+          ++steps_;
+          time_ = static_cast<double>(steps_) * settings_.dt;
+        }
+        const double largest =
+            detail::team_max(integrate_blocks(), partial.data(), [&](long b) { return integrate_block(b); });
+        if (std::sqrt(largest) > 0.5 * skin_) {  // every thread: the passes run after the rebuild
 #pragma omp single nowait
-      rebuild_due = true;
-      return;  // every thread: the passes run after the rebuild
+          {
+            rebuild_due = true;
+            completed = n + 1 - done;
+          }
+          return;
+        }
+        force_passes();
+      }
+#pragma omp single nowait
+      completed = steps - done;
+    });
+    largest_move_squared_ = *std::max_element(partial.begin(), partial.end());
+    done += completed;
+    if (rebuild_due) {
+      rebuild();
+      detail::in_one_region(team_items(), threads_, [&] { force_passes(); });
     }
-    force_passes();
-  });
-  largest_move_squared_ = *std::max_element(partial.begin(), partial.end());
-  if (!rebuild_due) return;
-  rebuild();
-  detail::in_one_region(team_items(), threads_, [&] { force_passes(); });
+  }
 }
 
 // Each body: gravity, then its contacts in key order (System's order of additions), summed in

@@ -221,8 +221,9 @@ TEST(ParticleSystem, EveryPairWidthGivesTheBitsOfOneAtATime) {
 }
 
 // Without contact details the bodies move the same, to the bit; only contacts() is unavailable.
-// advance() (integrate and compute_forces in one parallel region, leaving it for a rebuild) gives
-// the bits of the two calls, through many rebuilds, on 2 threads against 1.
+// advance(n) (n times integrate and compute_forces in one parallel region, leaving it for a rebuild)
+// gives the bits of the two calls, through many rebuilds (most of them inside a batch), on 2 threads
+// against 1.
 TEST(ParticleSystem, AdvanceGivesTheBitsOfIntegrateThenComputeForces) {
   std::vector<Body> bodies = random_cloud(1500, 13, true);
   for (Body& b : bodies) b.velocity *= 10.0;  // 0.5 m/s against a 2e-5 m skin: a rebuild every few steps
@@ -231,12 +232,15 @@ TEST(ParticleSystem, AdvanceGivesTheBitsOfIntegrateThenComputeForces) {
   separate.compute_forces();
   advanced.compute_forces();
   const std::size_t first_contacts = advanced.sphere_contacts();
-  for (int n = 0; n < 200; ++n) {
-    separate.integrate();
-    separate.compute_forces();
-    advanced.advance();
+  for (int batch = 0; batch < 40; ++batch) {
+    for (int n = 0; n < 5; ++n) {
+      separate.integrate();
+      separate.compute_forces();
+    }
+    advanced.advance(5);
     ASSERT_EQ(separate.time(), advanced.time());
-    ASSERT_EQ(separate.rebuilds(), advanced.rebuilds()) << "step " << n;
+    ASSERT_EQ(separate.rebuilds(), advanced.rebuilds()) << "batch " << batch;
+    ASSERT_EQ(separate.kinetic_energy(), advanced.kinetic_energy()) << "batch " << batch;
   }
   for (std::size_t k = 0; k < bodies.size(); ++k) {
     const int b = static_cast<int>(k);

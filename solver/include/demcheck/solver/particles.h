@@ -49,9 +49,9 @@ class ParticleSystem {
   }
   void compute_forces();
   void integrate();
-  // integrate() then compute_forces() (the same bits), in one parallel region when no rebuild falls
-  // between them.
-  void advance();
+  // `steps` times integrate() then compute_forces() (the same bits), in one parallel region until a
+  // rebuild falls between them.
+  void advance(long steps = 1);
   void launch(int body, const Vec3& velocity, const Vec3& angular_velocity) {
     velocity_[body] = velocity;
     angular_velocity_[body] = angular_velocity;
