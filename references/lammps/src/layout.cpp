@@ -42,6 +42,18 @@ namespace {
 // for the rolling spring, which is there for stability only (mapping.cpp: its Coulomb limit
 // mu_r |F_n| r_i / R_eff = mu_r against a wall is what acts); the smallest bead's spring is the
 // softest, so no bead's spring is stiffer than it was designed for.
+// The block's next atom: body `body` of case `case_index`, a type of its own (pair coefficients per
+// body pair).
+int add_atom(Block& block, std::size_t case_index, std::size_t body) {
+  AtomRef atom;
+  atom.id = static_cast<int>(block.atoms.size()) + 1;
+  atom.type = atom.id;
+  atom.case_index = case_index;
+  atom.body = static_cast<int>(body);
+  block.atoms.push_back(atom);
+  return atom.id;
+}
+
 std::vector<ContainerWall> container_walls(const Case& c, Mapping mapping) {
   const BodySpec* smallest = nullptr;
   for (const BodySpec& b : c.bodies)
@@ -83,13 +95,7 @@ Layout make_layout(const std::vector<Case>& group, Mapping mapping) {
       block.container = container_walls(c, mapping);
       for (std::size_t b = 0; b < c.bodies.size(); ++b) {
         if (c.bodies[b].shape != Shape::sphere) continue;
-        AtomRef atom;
-        atom.id = static_cast<int>(block.atoms.size()) + 1;
-        atom.type = atom.id;  // one type per sphere: pair coefficients per body pair
-        atom.case_index = k;
-        atom.body = static_cast<int>(b);
-        block.atoms.push_back(atom);
-        block.gravities.front().atoms.push_back(atom.id);
+        block.gravities.front().atoms.push_back(add_atom(block, k, b));
         block.wall_of_atom.push_back(-1);
       }
       block.has_pairs = block.atoms.size() > 1;
@@ -124,13 +130,8 @@ Layout make_layout(const std::vector<Case>& group, Mapping mapping) {
     for (std::size_t b = 0; b < c.bodies.size(); ++b) {
       if (c.bodies[b].shape != Shape::sphere) continue;
       ++spheres;
-      AtomRef atom;
-      atom.id = static_cast<int>(block.atoms.size()) + 1;
-      atom.type = atom.id;  // one type per sphere: pair coefficients per body pair
-      atom.case_index = k;
-      atom.body = static_cast<int>(b);
-      block.atoms.push_back(atom);
-      block.gravities[gravity_index].atoms.push_back(atom.id);
+      const int id = add_atom(block, k, b);
+      block.gravities[gravity_index].atoms.push_back(id);
       int wall = -1;
       if (plate >= 0) {
         const std::string& text = wall_texts[wall_text++];
@@ -141,7 +142,7 @@ Layout make_layout(const std::vector<Case>& group, Mapping mapping) {
           block.walls.push_back({text, height, {}, {}});
           wall = static_cast<int>(block.walls.size()) - 1;
         }
-        block.walls[static_cast<std::size_t>(wall)].atoms.push_back(atom.id);
+        block.walls[static_cast<std::size_t>(wall)].atoms.push_back(id);
         block.walls[static_cast<std::size_t>(wall)].frictions.push_back(
             solver::mix(c.materials.at(c.bodies[b].material), c.materials.at(c.bodies[plate].material)).friction);
       }
