@@ -11,7 +11,10 @@
 //   body's other contacts as System's sequential pass does. For a body with one resisting contact
 //   (every two-body test) the two are the same.
 // - the contact and resistance passes compute W slots at a time (pair_pass.h: the same force-law
-//   templates on Pack<W>, lanes.h), and every width gives the bits of one slot at a time.
+//   templates on Pack<W>, lanes.h), and every width gives the bits of one slot at a time; so does
+//   the integration, W bodies at a time;
+// - a force evaluation, and a batch of advance(n), is one OpenMP region whose passes are team loops
+//   split statically (parallel.h): one fork a batch, a barrier between passes.
 // Spheres' orientations are not integrated (a sphere's contact geometry does not depend on it).
 #pragma once
 
