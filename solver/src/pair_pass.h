@@ -176,7 +176,7 @@ __attribute__((flatten)) void ParticleSystem::pair_contacts(long first, long las
       store(slots_.tangential_force, base, lanes, f.tangential.force);
       store(slots_.sliding, base, lanes, f.tangential.sliding);
     }
-    // +0 where the lane does not touch: the per-body sums add every slot (particles.cpp)
+    // +0 where the lane does not touch: the per-body sums add every slot (particles_step.cpp)
     const V3<T> none = lanes::zero<T>();
     store(slots_.force_on_j, base, lanes, lanes::select(touching, f.force_on_j, none));
     store(slots_.torque_i, base, lanes, lanes::select(touching, f.torque_i, none));
@@ -314,7 +314,7 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
             spinning_friction, normal_force, inverse, settings_.dt);
       }
     }
-    const V3<T> none = lanes::zero<T>();  // +0 where the lane does not touch (particles.cpp)
+    const V3<T> none = lanes::zero<T>();  // +0 where the lane does not touch (particles_step.cpp)
     store(slots_.rolling_lambda, base, lanes, lanes::select(touching, rolling.lambda, T(0.0)));
     store(slots_.rolling_axis, base, lanes, lanes::select(touching, rolling.axis, none));
     if (!spins_) continue;  // the spinning fields stay +0

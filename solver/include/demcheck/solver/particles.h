@@ -101,7 +101,7 @@ class ParticleSystem {
     std::vector<double> tangential_force[3];
     std::vector<std::int64_t> sliding;  // -1 or 0, as touching
     // the contact's loads on the bodies, and its rolling and spinning torques; 0 where the slot
-    // does not touch (the per-body sums add every slot: particles.cpp compute_forces). Rolling is
+    // does not touch (the per-body sums add every slot: particles_step.cpp force_sums). Rolling is
     // lambda and u (rolling.h RollingResistance: -lambda r_i u on i, +lambda r_j u on j), spinning
     // the torque on i (-that on j, spinning.h).
     std::vector<double> force_on_j[3], torque_i[3], torque_j[3];
