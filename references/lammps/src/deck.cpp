@@ -202,13 +202,9 @@ std::string container_unavailable_reason(const Case& c) {
   if (c.kind != TestKind::settling)
     return "more than one plate is mapped for a settling bed only (its wall contacts are not dumped)";
   if (c.settle_time > 0.0 || c.gravity_start > 0.0) return "a settling bed with [settle] or a delayed gravity is not mapped";
-  for (const BodySpec& b : c.bodies) {
-    if (b.shape == Shape::box) return "LAMMPS granular has no box particle (spheres only)";
-    if (b.shape == Shape::sphere && b.motion != Motion::free) return "fixed or prescribed spheres are not mapped by this adapter";
-    if (b.shape != Shape::plate) continue;
-    const Vec3 n = b.normal.normalized();
-    if (n.cwiseAbs().maxCoeff() != 1.0) return "this adapter maps axis-aligned walls only (fix wall/gran xplane, yplane, zplane)";
-  }
+  for (const BodySpec& b : c.bodies)
+    if (b.shape == Shape::plate && b.normal.normalized().cwiseAbs().maxCoeff() != 1.0)
+      return "this adapter maps axis-aligned walls only (fix wall/gran xplane, yplane, zplane)";
   for (const auto& [name, m] : c.materials)
     if (m.spinning_friction > 0.0) return "twisting between two spheres is not mapped by this adapter";
   return "";
@@ -233,20 +229,17 @@ std::string unavailable_reason(const Case& c) {
     if (m.cohesion.model == CohesionModel::dmt)
       return "LAMMPS dmt pull-off is 2 pi gamma R (linear in R), ours C_2 sqrt(R): not mapped";
   }
-  if (detail::is_container(c)) return container_unavailable_reason(c);
-  int plates = 0, spheres = 0;
+  int spheres = 0;
   for (const BodySpec& b : c.bodies) {
     if (b.shape == Shape::box) return "LAMMPS granular has no box particle (spheres only)";
-    if (b.shape == Shape::plate) {
-      ++plates;
-      if (b.normal.normalized() != Vec3::UnitZ())
-        return "this adapter maps plates facing +z only (fix wall/gran zplane)";
-    } else {
-      ++spheres;
-      if (b.motion != Motion::free) return "fixed or prescribed spheres are not mapped by this adapter";
-    }
+    if (b.shape != Shape::sphere) continue;
+    ++spheres;
+    if (b.motion != Motion::free) return "fixed or prescribed spheres are not mapped by this adapter";
   }
-  if (plates > 1) return "this adapter maps one plate per case";
+  if (detail::is_container(c)) return container_unavailable_reason(c);
+  for (const BodySpec& b : c.bodies)  // one plate at most
+    if (b.shape == Shape::plate && b.normal.normalized() != Vec3::UnitZ())
+      return "this adapter maps plates facing +z only (fix wall/gran zplane)";
   if (spheres > 1) {
     for (const auto& [name, m] : c.materials)
       if (m.rolling_friction > 0.0 || m.spinning_friction > 0.0)
