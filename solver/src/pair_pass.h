@@ -222,10 +222,17 @@ inline bool ParticleSystem::one_law(long base, int lanes) const {
   return same;
 }
 
+template <class T, class Value>
+T ParticleSystem::lane_values(long base, int lanes, bool one, Value value) const {
+  if (one) return T(value(slots_.law[base]));
+  T each;
+  for (int l = 0; l < T::width; ++l) each.set(l, value(slots_.law[base + std::min(l, lanes - 1)]));
+  return each;
+}
+
 // The law of each lane: one law in every lane (equal spheres) is broadcast.
 template <class T>
 ContactCoefficientsOf<T> ParticleSystem::lane_coefficients(long base, int lanes, bool one) const {
-  constexpr int W = T::width;
   ContactCoefficientsOf<T> law;
   const ContactCoefficients& first = coefficients_[slots_.law[base]];
   law.normal.elastic_exponent = first.normal.elastic_exponent;  // the model's: the same in every law
@@ -233,24 +240,16 @@ ContactCoefficientsOf<T> ParticleSystem::lane_coefficients(long base, int lanes,
   law.normal.damping_divided_by_impact_speed = first.normal.damping_divided_by_impact_speed;
   law.tangential.stiffness_exponent = first.tangential.stiffness_exponent;
   law.tangential.damping_exponent = first.tangential.damping_exponent;
-  if (one) {
-    law.normal.stiffness = first.normal.stiffness;
-    law.normal.damping = first.normal.damping;
-    law.tangential.stiffness = first.tangential.stiffness;
-    law.tangential.damping = first.tangential.damping;
-    law.friction = first.friction;
-    law.cohesion = first.cohesion;
-    return law;
-  }
-  for (int l = 0; l < W; ++l) {
-    const ContactCoefficients& c = coefficients_[slots_.law[base + std::min(l, lanes - 1)]];
-    law.normal.stiffness.set(l, c.normal.stiffness);
-    law.normal.damping.set(l, c.normal.damping);
-    law.tangential.stiffness.set(l, c.tangential.stiffness);
-    law.tangential.damping.set(l, c.tangential.damping);
-    law.friction.set(l, c.friction);
-    law.cohesion.set(l, c.cohesion);
-  }
+  auto of = [&](auto field) {
+    return lane_values<T>(base, lanes, one, [&](int k) { return field(coefficients_[k]); });
+  };
+  using C = const ContactCoefficients&;
+  law.normal.stiffness = of([](C c) { return c.normal.stiffness; });
+  law.normal.damping = of([](C c) { return c.normal.damping; });
+  law.tangential.stiffness = of([](C c) { return c.tangential.stiffness; });
+  law.tangential.damping = of([](C c) { return c.tangential.damping; });
+  law.friction = of([](C c) { return c.friction; });
+  law.cohesion = of([](C c) { return c.cohesion; });
   return law;
 }
 
@@ -276,18 +275,10 @@ __attribute__((flatten)) void ParticleSystem::pair_resistance(long first, long l
       const int* body_i = lane_bodies(slots_.body_i, base, lanes, copy_i);
       const int* body_j = lane_bodies(slots_.body_j, base, lanes, copy_j);
       const bool one = one_law(base, lanes);
-      T rolling_friction, spinning_friction;
-      if (one) {
-        const PairCoefficients& c = laws_[slots_.law[base]].coefficients;
-        rolling_friction = c.rolling_friction;
-        spinning_friction = c.spinning_friction;
-      } else {
-        for (int l = 0; l < W; ++l) {
-          const PairCoefficients& c = laws_[slots_.law[base + std::min(l, lanes - 1)]].coefficients;
-          rolling_friction.set(l, c.rolling_friction);
-          spinning_friction.set(l, c.spinning_friction);
-        }
-      }
+      const T rolling_friction =
+          lane_values<T>(base, lanes, one, [&](int k) { return laws_[k].coefficients.rolling_friction; });
+      const T spinning_friction =
+          lane_values<T>(base, lanes, one, [&](int k) { return laws_[k].coefficients.spinning_friction; });
       const LawBodies& bodies = law_bodies_[slots_.law[base]];
       ContactGeometryOf<T> g;
       g.normal = load<T>(slots_.normal, base, lanes);

@@ -140,7 +140,14 @@ double ParticleSystem::shortest_contact_time() const {
   return shortest;
 }
 
-double ParticleSystem::largest_move() const { return std::sqrt(largest_move_squared_); }
+bool ParticleSystem::rebuild_due(double largest_move_squared) const {
+  return std::sqrt(largest_move_squared) > 0.5 * skin_;
+}
+
+void ParticleSystem::tick() {
+  ++steps_;
+  time_ = static_cast<double>(steps_) * settings_.dt;  // counted, not accumulated: no drift in t
+}
 
 void ParticleSystem::pack_motion(long body) {
   double* block = motion_.data() + 8 * body;
@@ -167,7 +174,6 @@ void ParticleSystem::Slots::resize(std::size_t n) {
       field[d].assign(n, 0.0);
   rolling_lambda.assign(n, 0.0);
 }
-
 
 void ParticleSystem::rebuild() {
   // Candidates: sphere pairs within the skin, and each sphere against each plate it is within the
@@ -242,7 +248,7 @@ void ParticleSystem::rebuild() {
 
 std::vector<BodyLoad> ParticleSystem::loads() const {
   std::vector<BodyLoad> out(specs_.size());
-  for (std::size_t k = 0; k < out.size(); ++k) out[k] = {force_[k], torque_[k]};
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = body_load(static_cast<int>(k));
   return out;
 }
 

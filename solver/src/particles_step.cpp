@@ -135,7 +135,7 @@ void ParticleSystem::resistance_pass() {
 // One parallel region: the contact pass, each body's force and torque sums, then the rolling and
 // spinning pass and each body's sums of those torques (a team loop each, pass after pass).
 void ParticleSystem::compute_forces() {
-  if (largest_move() > 0.5 * skin_) rebuild();
+  if (rebuild_due(largest_move_squared_)) rebuild();
   detail::in_one_region(team_items(), threads_, [&] { force_passes(); });
 }
 
@@ -151,28 +151,28 @@ long ParticleSystem::team_items() const {
   return std::max(static_cast<long>(slots_.size()), static_cast<long>(specs_.size()));
 }
 
-// integrate() then compute_forces(), in one parallel region unless the list must be rebuilt between
-// them (rebuild runs alone): every thread sees the largest move after the integration.
+// `steps` times integrate() then compute_forces(), in one parallel region until the list must be
+// rebuilt between them (rebuild runs alone, then a region of the force passes, then the next steps):
+// every thread sees the largest move after each integration (team_max).
 void ParticleSystem::advance(long steps) {
-  std::vector<double> partial(static_cast<std::size_t>(std::max(1, threads_)), 0.0);
+  std::vector<double> partial(static_cast<std::size_t>(std::max(1, threads_)));  // a slot per thread
   for (long done = 0; done < steps;) {
     long completed = 0;  // steps integrated in this region
-    bool rebuild_due = false;
+    bool rebuild_now = false;
+    // (zeroed for each region: after a rebuild its team may be smaller than the last one)
+    std::fill(partial.begin(), partial.end(), 0.0);
     detail::in_one_region(team_items(), threads_, [&] {
       for (long n = done; n < steps; ++n) {
         // the force passes read the new time (gravity_start); integrate does not. The last pass
         // of the step before ended with a barrier, and team_max has one before the passes.
 #pragma omp master
-        {
-          ++steps_;
-          time_ = static_cast<double>(steps_) * settings_.dt;
-        }
+        tick();
         const double largest =
             detail::team_max(integrate_blocks(), partial.data(), [&](long b) { return integrate_block(b); });
-        if (std::sqrt(largest) > 0.5 * skin_) {  // every thread: the passes run after the rebuild
+        if (rebuild_due(largest)) {  // every thread: the passes run after the rebuild
 #pragma omp single nowait
           {
-            rebuild_due = true;
+            rebuild_now = true;
             completed = n + 1 - done;
           }
           return;
@@ -184,7 +184,7 @@ void ParticleSystem::advance(long steps) {
     });
     largest_move_squared_ = *std::max_element(partial.begin(), partial.end());
     done += completed;
-    if (rebuild_due) {
+    if (rebuild_now) {
       rebuild();
       detail::in_one_region(team_items(), threads_, [&] { force_passes(); });
     }
@@ -305,8 +305,7 @@ double ParticleSystem::integrate_block(long b) {
 void ParticleSystem::integrate() {
   largest_move_squared_ =
       detail::parallel_max(integrate_blocks(), threads_, [&](long b) { return integrate_block(b); });
-  ++steps_;
-  time_ = static_cast<double>(steps_) * settings_.dt;
+  tick();
 }
 
 }  // namespace demcheck::solver

@@ -119,7 +119,9 @@ class ParticleSystem {
   };
 
   void rebuild();
-  double largest_move() const;  // since the last rebuild [m]
+  // whether a body has moved more than half the skin since the last rebuild (its largest |x - x_0|^2)
+  bool rebuild_due(double largest_move_squared) const;
+  void tick();  // the step count and the time, one step on
   bool packs_motion() const { return lanes_ == 8; }  // only the 8-lane pass reads motion_
   void pack_motion(long body);                       // motion_'s copy of the body's state
   void contact_pass();
@@ -145,6 +147,9 @@ class ParticleSystem {
   template <class T>
   ContactCoefficientsOf<T> lane_coefficients(long base, int lanes, bool one_law) const;
   bool one_law(long base, int lanes) const;
+  // value(law) of each lane's law: broadcast when the lanes have one law
+  template <class T, class Value>
+  T lane_values(long base, int lanes, bool one_law, Value value) const;
   template <class T>
   BodyKinematicsOf<T> kinematics(const int* body) const;
   template <class Run>
