@@ -226,20 +226,29 @@ void ParticleSystem::rebuild() {
   key_order_ = std::move(order);
   pair_count_ = pairs;
 
-  // Each body's slots, in key order: the order System adds them to the body's load.
+  // Each body's slots, in key order: the order System adds them to the body's load. A body is the
+  // j of the keys (i, k) with i < k and the i of the keys (k, j): so its slots as j all come before
+  // its slots as i, and body_split_ marks where the second run begins.
   const std::size_t n = specs_.size();
-  body_start_.assign(n + 1, 0);
+  std::vector<int> as_j(n, 0), as_i(n, 0);
   for (std::size_t k = 0; k < count; ++k) {
-    ++body_start_[slots_.body_i[k] + 1];
-    ++body_start_[slots_.body_j[k] + 1];
+    ++as_i[slots_.body_i[k]];
+    ++as_j[slots_.body_j[k]];
   }
-  for (std::size_t k = 0; k < n; ++k) body_start_[k + 1] += body_start_[k];
+  body_start_.assign(n + 1, 0);
+  body_split_.assign(n, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    body_split_[k] = body_start_[k] + as_j[k];
+    body_start_[k + 1] = body_split_[k] + as_i[k];
+  }
   body_slots_.resize(body_start_[n]);
-  std::vector<int> fill(body_start_.begin(), body_start_.end() - 1);
-  // entries are slot * 2 + side (0: the body is the slot's i, 1: its j)
+  std::vector<int> fill_j(body_start_.begin(), body_start_.end() - 1), fill_i(body_split_);
   for (int at : key_order_) {
-    body_slots_[fill[slots_.body_i[at]]++] = 2 * at;
-    body_slots_[fill[slots_.body_j[at]]++] = 2 * at + 1;
+    const int i = slots_.body_i[at], j = slots_.body_j[at];
+    if (fill_i[j] != body_split_[j])  // a key (j, x) came before this (i, j): not key order
+      throw std::logic_error("solver: a body's slots as j do not all come before its slots as i");
+    body_slots_[fill_i[i]++] = at;
+    body_slots_[fill_j[j]++] = at;
   }
   built_at_ = position_;
   largest_move_squared_ = 0.0;

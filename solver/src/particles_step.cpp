@@ -191,18 +191,18 @@ void ParticleSystem::advance(long steps) {
   }
 }
 
-// Each body: gravity, then its contacts in key order (System's order of additions), summed in
-// locals and stored once (a store to force_ inside the loop would make the compiler reload every
-// array's address after it). A slot that does not touch holds +0 loads and torques, and adding
-// them is adding nothing, to the bit: a sum that starts at +0 never becomes -0 in round-to-nearest
-// (x + y is -0 only when both are -0), and s + (+0) = s - (+0) = s for every other s. So the sums
-// need not ask which slots touch, and equal System's, which adds the touching contacts only.
-// Then the angular velocity each body would reach under these loads (the rolling pass reads it).
+// Each body: gravity, then its contacts in key order (System's order of additions): first the
+// slots it is j of (+F, torque_j), then those it is i of (-F, torque_i). Summed in locals and
+// stored once (a store to force_ inside the loop would make the compiler reload every array's
+// address after it). A slot that does not touch holds +0 loads and torques, and adding them is
+// adding nothing, to the bit: a sum that starts at +0 never becomes -0 in round-to-nearest (x + y
+// is -0 only when both are -0), and s + (+0) = s - (+0) = s for every other s. So the sums need not
+// ask which slots touch, and equal System's, which adds the touching contacts only. Then the
+// angular velocity each body would reach under these loads (the rolling pass reads it).
 void ParticleSystem::force_sums() {
   const bool gravity_on = time_ >= settings_.gravity_start;
   const int* entries = body_slots_.data();
   const double dt = settings_.dt;
-  // a body is a slot's i (entry even: -F on j, torque_i) or its j (odd: F, torque_j)
   const double *fx = slots_.force_on_j[0].data(), *fy = slots_.force_on_j[1].data(), *fz = slots_.force_on_j[2].data();
   const double *tix = slots_.torque_i[0].data(), *tiy = slots_.torque_i[1].data(), *tiz = slots_.torque_i[2].data();
   const double *tjx = slots_.torque_j[0].data(), *tjy = slots_.torque_j[1].data(), *tjz = slots_.torque_j[2].data();
@@ -212,16 +212,16 @@ void ParticleSystem::force_sums() {
       const Vec3& g = settings_.gravity;
       x += mass_[k] * g.x(), y += mass_[k] * g.y(), z += mass_[k] * g.z();
     }
-    for (int at = body_start_[k], end = body_start_[k + 1]; at < end; ++at) {
-      const int entry = entries[at];
-      const int slot = entry >> 1;
-      if ((entry & 1) == 0) {
-        x -= fx[slot], y -= fy[slot], z -= fz[slot];
-        tx += tix[slot], ty += tiy[slot], tz += tiz[slot];
-      } else {
-        x += fx[slot], y += fy[slot], z += fz[slot];
-        tx += tjx[slot], ty += tjy[slot], tz += tjz[slot];
-      }
+    const int start = body_start_[k], split = body_split_[k], end = body_start_[k + 1];
+    for (int at = start; at < split; ++at) {
+      const int slot = entries[at];
+      x += fx[slot], y += fy[slot], z += fz[slot];
+      tx += tjx[slot], ty += tjy[slot], tz += tjz[slot];
+    }
+    for (int at = split; at < end; ++at) {
+      const int slot = entries[at];
+      x -= fx[slot], y -= fy[slot], z -= fz[slot];
+      tx += tix[slot], ty += tiy[slot], tz += tiz[slot];
     }
     force_[k] = Vec3(x, y, z);
     torque_[k] = Vec3(tx, ty, tz);
@@ -230,11 +230,11 @@ void ParticleSystem::force_sums() {
   });
 }
 
-// Each body adds its contacts' rolling torques, (-lambda r) u as i and (lambda r) u as j
-// (rolling.h rolling_torques, with this body's r), and their spinning torques, +t as i and -t as j
-// (spinning.h), in key order. A slot without these torques holds lambda = u = t = +0: it adds -0
-// or +0 to a sum that is never -0 (force_sums), which changes no bit. Without any spinning
-// coefficient the spinning fields are +0: not read.
+// Each body adds its contacts' rolling torques, (lambda r) u as j and (-lambda r) u as i
+// (rolling.h rolling_torques, with this body's r), and their spinning torques, -t as j and +t as i
+// (spinning.h), in key order (force_sums). A slot without these torques holds lambda = u = t = +0:
+// it adds -0 or +0 to a sum that is never -0 (force_sums), which changes no bit. Without any
+// spinning coefficient the spinning fields are +0: not read.
 void ParticleSystem::torque_sums() {
   const int* entries = body_slots_.data();
   const double* lambda = slots_.rolling_lambda.data();
@@ -245,18 +245,18 @@ void ParticleSystem::torque_sums() {
     detail::team_for(static_cast<long>(specs_.size()), [&](long k) {
       const double lever = rolling_lever_[k];
       double x = torque_[k].x(), y = torque_[k].y(), z = torque_[k].z();
-      for (int at = body_start_[k], end = body_start_[k + 1]; at < end; ++at) {
-        const int entry = entries[at];
-        const int slot = entry >> 1;
-        if ((entry & 1) == 0) {
-          const double scale = -lambda[slot] * lever;
-          x += scale * ux[slot], y += scale * uy[slot], z += scale * uz[slot];
-          if constexpr (spinning) x += sx[slot], y += sy[slot], z += sz[slot];
-        } else {
-          const double scale = lambda[slot] * lever;
-          x += scale * ux[slot], y += scale * uy[slot], z += scale * uz[slot];
-          if constexpr (spinning) x -= sx[slot], y -= sy[slot], z -= sz[slot];
-        }
+      const int start = body_start_[k], split = body_split_[k], end = body_start_[k + 1];
+      for (int at = start; at < split; ++at) {
+        const int slot = entries[at];
+        const double scale = lambda[slot] * lever;
+        x += scale * ux[slot], y += scale * uy[slot], z += scale * uz[slot];
+        if constexpr (spinning) x -= sx[slot], y -= sy[slot], z -= sz[slot];
+      }
+      for (int at = split; at < end; ++at) {
+        const int slot = entries[at];
+        const double scale = -lambda[slot] * lever;
+        x += scale * ux[slot], y += scale * uy[slot], z += scale * uz[slot];
+        if constexpr (spinning) x += sx[slot], y += sy[slot], z += sz[slot];
       }
       torque_[k] = Vec3(x, y, z);
     });

@@ -186,7 +186,9 @@ class ParticleSystem {
   Slots slots_;
   long pair_count_ = 0;              // slots [0, pair_count_) are sphere pairs
   std::vector<int> key_order_;       // every slot, in key order
-  std::vector<int> body_start_, body_slots_;  // per body, its slots in key order (slot * 2 + side)
+  // per body k, its slots in key order: those it is j of in body_slots_[body_start_[k],
+  // body_split_[k]), then those it is i of, up to body_start_[k + 1]
+  std::vector<int> body_start_, body_split_, body_slots_;
   std::vector<Vec3> force_, torque_;  // each body's load of the last force evaluation
   std::vector<Vec3> predicted_spin_;  // each body's angular velocity at the step's end under it (rolling.h)
   long steps_ = 0, rebuilds_ = 0;
