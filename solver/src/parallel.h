@@ -9,6 +9,8 @@
 
 #include <omp.h>
 
+#include "demcheck/solver/team_split.h"
+
 namespace demcheck::solver::detail {
 
 constexpr long kMinItemsPerThread = 256;
@@ -42,29 +44,44 @@ void in_one_region(long items, int threads, Phases&& phases) {
   phases();
 }
 
-// Inside in_one_region: this thread's share of 0 .. count (the same share every call: static), then
-// a barrier unless `wait` is false (the next loop writes other items). Outside a region: every k.
-template <class Body>
-void team_for(long count, Body&& body, bool wait = true) {
-  if (wait) {
-#pragma omp for schedule(static)
-    for (long k = 0; k < count; ++k) body(k);
-  } else {
-#pragma omp for schedule(static) nowait
-    for (long k = 0; k < count; ++k) body(k);
-  }
+// Inside in_one_region: after a barrier, the split's new cuts from what each thread took (on one
+// thread; no thread reads the split again before the next barrier).
+inline void settle(TeamSplit& split) {
+#pragma omp master
+  split.update(omp_get_num_threads());
 }
 
-// Inside in_one_region: the max over k of value(k) on this thread's share of 0 .. count, kept in
-// partial[thread], then the max of every thread's (exact: it does not depend on the split), to every
-// thread. Outside a region: the max over every k. partial has a slot per thread of the team.
+// Inside in_one_region: this thread's share of 0 .. count by `split` (measured shares,
+// team_split.h), timed; then a barrier and settle(split), unless `wait` is false (the next loop
+// writes other items): then the caller settles the split after a later barrier. Outside a region:
+// every k.
+template <class Body>
+void team_for(long count, TeamSplit& split, Body&& body, bool wait = true) {
+  const int thread = omp_get_thread_num(), team = omp_get_num_threads();
+  if (team == 1) {
+    for (long k = 0; k < count; ++k) body(k);
+    return;
+  }
+  const TeamSplit::Share share = split.share(count, thread, team);
+  const double start = omp_get_wtime();
+  for (long k = share.begin; k < share.end; ++k) body(k);
+  split.record(thread, share.end - share.begin, omp_get_wtime() - start);
+  if (!wait) return;
+#pragma omp barrier
+  settle(split);
+}
+
+// Inside in_one_region: the max over k of value(k) on this thread's share of 0 .. count (by
+// `split`, as team_for), kept in partial[thread], then the max of every thread's (exact: it does
+// not depend on the split), to every thread. Outside a region: the max over every k. partial has a
+// slot per thread of the team.
 template <class Value>
-double team_max(long count, double* partial, Value&& value) {
+double team_max(long count, TeamSplit& split, double* partial, Value&& value) {
   double largest = 0.0;
-#pragma omp for schedule(static) nowait
-  for (long k = 0; k < count; ++k) largest = std::max(largest, value(k));
+  team_for(count, split, [&](long k) { largest = std::max(largest, value(k)); }, false);
   partial[omp_get_thread_num()] = largest;
 #pragma omp barrier
+  settle(split);
   for (int t = 0; t < omp_get_num_threads(); ++t) largest = std::max(largest, partial[t]);
   return largest;
 }

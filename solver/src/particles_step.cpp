@@ -53,7 +53,7 @@ __attribute__((flatten)) void ParticleSystem::contact_slot(long k) {
 // chunks (a thread takes runs of neighbouring slots), at the width lanes_, as team loops
 // (compute_forces' region).
 template <class Run>
-void ParticleSystem::over_lanes(Run&& run) {
+void ParticleSystem::over_lanes(Run&& run, TeamSplit& pair_split, TeamSplit& plate_split) {
   constexpr long kChunksPerBlock = 16;
   const long plates = static_cast<long>(slots_.size()) - pair_count_;
   const long pair_chunks = (pair_count_ + lanes_ - 1) / lanes_, plate_chunks = (plates + lanes_ - 1) / lanes_;
@@ -66,19 +66,22 @@ void ParticleSystem::over_lanes(Run&& run) {
       default: run.template operator()<2, of_plates>(first, last); break;
     }
   };
-  detail::team_for((pair_chunks + kChunksPerBlock - 1) / kChunksPerBlock,
+  detail::team_for((pair_chunks + kChunksPerBlock - 1) / kChunksPerBlock, pair_split,
                    [&](long b) { block(std::false_type{}, b); }, false);  // the plates write other slots
-  detail::team_for((plate_chunks + kChunksPerBlock - 1) / kChunksPerBlock, [&](long b) { block(std::true_type{}, b); });
+  detail::team_for((plate_chunks + kChunksPerBlock - 1) / kChunksPerBlock, plate_split,
+                   [&](long b) { block(std::true_type{}, b); });
+  detail::settle(pair_split);
 }
 
 // The sphere pairs and then the plate contacts `lanes_` at a time (pair_pass.h), or every slot one
 // at a time.
 void ParticleSystem::contact_pass() {
   if (lanes_ == 1) {
-    detail::team_for(static_cast<long>(slots_.size()), [&](long k) { contact_slot(k); });
+    detail::team_for(static_cast<long>(slots_.size()), splits_.contacts, [&](long k) { contact_slot(k); });
     return;
   }
-  over_lanes([&]<int W, bool plates>(long a, long b) { pair_contacts<W, plates>(a, b); });
+  over_lanes([&]<int W, bool plates>(long a, long b) { pair_contacts<W, plates>(a, b); }, splits_.contacts,
+             splits_.plate_contacts);
 }
 
 // Rolling and spinning of one touching contact against the angular velocities the bodies would
@@ -126,10 +129,11 @@ __attribute__((flatten)) void ParticleSystem::resistance_slot(long k) {
 
 void ParticleSystem::resistance_pass() {
   if (lanes_ == 1) {
-    detail::team_for(static_cast<long>(slots_.size()), [&](long k) { resistance_slot(k); });
+    detail::team_for(static_cast<long>(slots_.size()), splits_.resistance, [&](long k) { resistance_slot(k); });
     return;
   }
-  over_lanes([&]<int W, bool plates>(long a, long b) { pair_resistance<W, plates>(a, b); });
+  over_lanes([&]<int W, bool plates>(long a, long b) { pair_resistance<W, plates>(a, b); }, splits_.resistance,
+             splits_.plate_resistance);
 }
 
 // One parallel region: the contact pass, each body's force and torque sums, then the rolling and
@@ -168,7 +172,7 @@ void ParticleSystem::advance(long steps) {
 #pragma omp master
         tick();
         const double largest =
-            detail::team_max(integrate_blocks(), partial.data(), [&](long b) { return integrate_block(b); });
+            detail::team_max(integrate_blocks(), splits_.integration, partial.data(), [&](long b) { return integrate_block(b); });
         if (rebuild_due(largest)) {  // every thread: the passes run after the rebuild
 #pragma omp single nowait
           {
@@ -206,7 +210,7 @@ void ParticleSystem::force_sums() {
   const double *fx = slots_.force_on_j[0].data(), *fy = slots_.force_on_j[1].data(), *fz = slots_.force_on_j[2].data();
   const double *tix = slots_.torque_i[0].data(), *tiy = slots_.torque_i[1].data(), *tiz = slots_.torque_i[2].data();
   const double *tjx = slots_.torque_j[0].data(), *tjy = slots_.torque_j[1].data(), *tjz = slots_.torque_j[2].data();
-  detail::team_for(static_cast<long>(specs_.size()), [&](long k) {
+  detail::team_for(static_cast<long>(specs_.size()), splits_.forces, [&](long k) {
     double x = 0.0, y = 0.0, z = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
     if (gravity_on && free_[k]) {
       const Vec3& g = settings_.gravity;
@@ -242,7 +246,7 @@ void ParticleSystem::torque_sums() {
                *uz = slots_.rolling_axis[2].data();
   const double *sx = slots_.spinning[0].data(), *sy = slots_.spinning[1].data(), *sz = slots_.spinning[2].data();
   auto add = [&]<bool spinning>(std::bool_constant<spinning>) {
-    detail::team_for(static_cast<long>(specs_.size()), [&](long k) {
+    detail::team_for(static_cast<long>(specs_.size()), splits_.torques, [&](long k) {
       const double lever = rolling_lever_[k];
       double x = torque_[k].x(), y = torque_[k].y(), z = torque_[k].z();
       const int start = body_start_[k], split = body_split_[k], end = body_start_[k + 1];

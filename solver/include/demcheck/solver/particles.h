@@ -27,6 +27,7 @@
 #include "demcheck/solver/pair_law.h"
 #include "demcheck/solver/rolling.h"
 #include "demcheck/solver/system.h"
+#include "demcheck/solver/team_split.h"
 
 namespace demcheck::solver {
 
@@ -153,7 +154,7 @@ class ParticleSystem {
   template <class T>
   BodyKinematicsOf<T> kinematics(const int* body) const;
   template <class Run>
-  void over_lanes(Run&& run);
+  void over_lanes(Run&& run, TeamSplit& pair_split, TeamSplit& plate_split);
 
   std::vector<Body> specs_;  // as given: shape, motion, material, size; the state is in the arrays
   Settings settings_;
@@ -190,6 +191,10 @@ class ParticleSystem {
   // body_split_[k]), then those it is i of, up to body_start_[k + 1]
   std::vector<int> body_start_, body_split_, body_slots_;
   std::vector<Vec3> force_, torque_;  // each body's load of the last force evaluation
+  // each team loop's split of its items among the threads (team_split.h: measured, not equal)
+  struct TeamSplits {
+    TeamSplit contacts, plate_contacts, forces, resistance, plate_resistance, torques, integration;
+  } splits_;
   std::vector<Vec3> predicted_spin_;  // each body's angular velocity at the step's end under it (rolling.h)
   long steps_ = 0, rebuilds_ = 0;
   double time_ = 0.0;
