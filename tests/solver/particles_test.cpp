@@ -223,35 +223,45 @@ TEST(ParticleSystem, EveryPairWidthGivesTheBitsOfOneAtATime) {
 // Without contact details the bodies move the same, to the bit; only contacts() is unavailable.
 // advance(n) (n times integrate and compute_forces in one parallel region, leaving it for a rebuild)
 // gives the bits of the two calls, through many rebuilds (most of them inside a batch), on 2 threads
-// against 1.
+// against 1, with rolling and spinning friction (inside a region a step's torque sums run in the
+// next step's integration).
 TEST(ParticleSystem, AdvanceGivesTheBitsOfIntegrateThenComputeForces) {
   std::vector<Body> bodies = random_cloud(1500, 13, true);
-  for (Body& b : bodies) b.velocity *= 10.0;  // 0.5 m/s against a 2e-5 m skin: a rebuild every few steps
-  ParticleSystem separate(bodies, hertz_settings(), {1, 2e-5});
-  ParticleSystem advanced(bodies, hertz_settings(), {2, 2e-5});
-  separate.compute_forces();
-  advanced.compute_forces();
-  const std::size_t first_contacts = advanced.sphere_contacts();
-  for (int batch = 0; batch < 40; ++batch) {
-    for (int n = 0; n < 5; ++n) {
-      separate.integrate();
-      separate.compute_forces();
+  for (Body& b : bodies) b.velocity *= 10.0;  // the crowded cloud flies apart: a rebuild every step
+  Material spinning = glass();  // rolling and, on half the spheres, spinning: the torque sums that
+  spinning.spinning_friction = 0.05;  // advance runs inside the next step's integration
+  for (std::size_t k = 1; k < bodies.size(); k += 2) bodies[k].material = spinning;
+  // a thin skin: a rebuild every step or so; a thick one: fewer than one step in 2, so that most
+  // regions run several steps
+  for (double skin : {2e-5, 2e-3}) {
+    ParticleSystem separate(bodies, hertz_settings(), {1, skin});
+    ParticleSystem advanced(bodies, hertz_settings(), {2, skin});
+    separate.compute_forces();
+    advanced.compute_forces();
+    const std::size_t first_contacts = advanced.sphere_contacts();
+    constexpr int kBatches = 40;
+    for (int batch = 0; batch < kBatches; ++batch) {
+      for (int n = 0; n < 5; ++n) {
+        separate.integrate();
+        separate.compute_forces();
+      }
+      advanced.advance(5);
+      ASSERT_EQ(separate.time(), advanced.time());
+      ASSERT_EQ(separate.rebuilds(), advanced.rebuilds()) << "skin " << skin << ", batch " << batch;
+      ASSERT_EQ(separate.kinetic_energy(), advanced.kinetic_energy()) << "skin " << skin << ", batch " << batch;
     }
-    advanced.advance(5);
-    ASSERT_EQ(separate.time(), advanced.time());
-    ASSERT_EQ(separate.rebuilds(), advanced.rebuilds()) << "batch " << batch;
-    ASSERT_EQ(separate.kinetic_energy(), advanced.kinetic_energy()) << "batch " << batch;
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+      const int b = static_cast<int>(k);
+      ASSERT_EQ(separate.position(b), advanced.position(b)) << k;
+      ASSERT_EQ(separate.velocity(b), advanced.velocity(b)) << k;
+      ASSERT_EQ(separate.angular_velocity(b), advanced.angular_velocity(b)) << k;
+      ASSERT_EQ(separate.body_load(b).force, advanced.body_load(b).force) << k;
+      ASSERT_EQ(separate.body_load(b).torque, advanced.body_load(b).torque) << k;
+    }
+    if (skin < 1e-4) EXPECT_GT(advanced.rebuilds(), 20);
+    else EXPECT_LT(advanced.rebuilds(), kBatches * 5 / 2);
+    EXPECT_GT(first_contacts, 1000u);  // a crowded cloud: every pass has work for both threads
   }
-  for (std::size_t k = 0; k < bodies.size(); ++k) {
-    const int b = static_cast<int>(k);
-    ASSERT_EQ(separate.position(b), advanced.position(b)) << k;
-    ASSERT_EQ(separate.velocity(b), advanced.velocity(b)) << k;
-    ASSERT_EQ(separate.angular_velocity(b), advanced.angular_velocity(b)) << k;
-    ASSERT_EQ(separate.body_load(b).force, advanced.body_load(b).force) << k;
-    ASSERT_EQ(separate.body_load(b).torque, advanced.body_load(b).torque) << k;
-  }
-  EXPECT_GT(advanced.rebuilds(), 20);
-  EXPECT_GT(first_contacts, 1000u);  // a crowded cloud: every pass has work for both threads
 }
 
 TEST(ParticleSystem, ContactDetailsChangeNoBit) {
