@@ -199,6 +199,26 @@ int bench_command(const BenchOptions& options) {
   };
   std::vector<Measured> all;
   auto lammps_dir = [&](int t) { return (fs::path(options.work_dir) / fmt::format("lammps-np{}", t)).string(); };
+  // The machine's own ceiling for a 2-core speed-up: two independent 1-thread runs of the deck at
+  // once (no shared data, no synchronisation). Where they reach less than 2x one run's throughput
+  // together, the cores share something (a physical core's two hyperthreads, caches, memory). It runs
+  // in each round right after the solver's own runs, so that it measures the machine as they found it.
+  const bool has_one = std::find(options.threads.begin(), options.threads.end(), 1) != options.threads.end();
+  const bool has_two = std::find(options.threads.begin(), options.threads.end(), 2) != options.threads.end();
+  Measured both;
+  both.status = "unavailable";
+  auto two_runs_at_once = [&] {
+    Measured a, b;
+    std::thread other([&] { b = run_solver_bench(deck, 1, options.lanes); });
+    a = run_solver_bench(deck, 1, options.lanes);
+    other.join();
+    if (both.status == "ok" && a.particle_steps_per_s + b.particle_steps_per_s <= both.particle_steps_per_s) return;
+    both = a;
+    both.code = "solver_two_runs_at_once";
+    both.threads = 2;
+    both.particle_steps_per_s = a.particle_steps_per_s + b.particle_steps_per_s;
+    both.log = "two independent 1-thread runs side by side: their summed throughput";
+  };
   for (int round = 0; round < options.repeat; ++round) {
     std::size_t at = 0;
     auto take = [&](Measured m) {
@@ -207,6 +227,7 @@ int bench_command(const BenchOptions& options) {
       ++at;
     };
     for (int t : options.threads) take(run_solver_bench(deck, t, options.lanes));
+    if (has_one && has_two) two_runs_at_once();
     if (options.lammps)
       for (int t : options.threads) take(run_lammps_bench(deck, t, lammps_dir(t)));
   }
@@ -238,29 +259,15 @@ int bench_command(const BenchOptions& options) {
                                  identical ? "bit-identical to" : "DIFFER from");
         ok = ok && identical;
       }
-  // The machine's own ceiling for a 2-core speed-up: two independent 1-thread runs of the deck at
-  // once (no shared data, no synchronisation). Where they reach less than 2x one run's throughput
-  // together, the cores share something (a physical core's two hyperthreads, caches, memory).
-  if (const Measured* one = find("solver", 1); one && std::find(options.threads.begin(), options.threads.end(), 2) !=
-                                                       options.threads.end()) {
-    Measured both;
-    for (int round = 0; round < options.repeat; ++round) {
-      Measured a, b;
-      std::thread other([&] { b = run_solver_bench(deck, 1, options.lanes); });
-      a = run_solver_bench(deck, 1, options.lanes);
-      other.join();
-      if (a.particle_steps_per_s + b.particle_steps_per_s > both.particle_steps_per_s) {
-        both = a;
-        both.code = "solver_two_runs_at_once";
-        both.threads = 2;
-        both.particle_steps_per_s = a.particle_steps_per_s + b.particle_steps_per_s;
-        both.log = "two independent 1-thread runs side by side: their summed throughput";
-      }
-    }
+  if (const Measured* one = find("solver", 1); one && both.status == "ok") {
     all.push_back(both);
+    const double ceiling = both.particle_steps_per_s / one->particle_steps_per_s;
     std::cout << fmt::format("machine: two independent 1-thread solver runs at once reach {:.2f}x one run's "
                              "throughput (the ceiling of a 2-core speed-up on this machine)\n",
-                             both.particle_steps_per_s / one->particle_steps_per_s);
+                             ceiling);
+    if (const Measured* two = find("solver", 2))
+      std::cout << fmt::format("solver speed-up 1 -> 2 cores as a share of that ceiling: {:.0f}%\n",
+                               100.0 * two->particle_steps_per_s / both.particle_steps_per_s);
   }
   if (const Measured* s = find("solver", 1); s && find("lammps", 1)) ok = same_physics(*s, *find("lammps", 1)) && ok;
   for (const Measured& m : all) ok = ok && (m.status == "ok" || m.status == "unavailable");

@@ -202,6 +202,7 @@ TEST(Cli, BenchWritesTheFiguresAndChecksThePhysics) {
   EXPECT_EQ(figures[4]["code"], "solver_two_runs_at_once");
   EXPECT_EQ(figures[4]["threads"], 2);
   EXPECT_NE(r.output.find("machine: two independent 1-thread solver runs at once reach"), std::string::npos);
+  EXPECT_NE(r.output.find("solver speed-up 1 -> 2 cores as a share of that ceiling: "), std::string::npos);
   for (const auto& f : figures) {
     for (const char* key : {"code", "threads", "particles", "steps", "contacts_per_particle", "particle_steps_per_s"})
       EXPECT_TRUE(f.contains(key)) << key;
