@@ -180,7 +180,7 @@ __attribute__((flatten)) void ParticleSystem::pair_contacts(long first, long las
     const V3<T> none = lanes::zero<T>();
     store(slots_.force_on_j, base, lanes, lanes::select(touching, f.force_on_j, none));
     store(slots_.torque_i, base, lanes, lanes::select(touching, f.torque_i, none));
-    store(slots_.torque_j, base, lanes, lanes::select(touching, f.torque_j, none));
+    if (plates || !equal_arms_) store(slots_.torque_j, base, lanes, lanes::select(touching, f.torque_j, none));
   }
   };
   // every law of a run has its model's exponents (make_pair_law builds them all for settings.model)

@@ -216,6 +216,7 @@ void ParticleSystem::rebuild() {
       coefficients_.push_back(contact_coefficients(laws_.back()));
       rolls_ = rolls_ || laws_.back().coefficients.rolling_friction > 0.0;
       spins_ = spins_ || laws_.back().coefficients.spinning_friction > 0.0;
+      equal_arms_ = equal_arms_ && (plate_[key.j] || radius_[key.i] == radius_[key.j]);
       law_bodies_.push_back({radius_[key.i], radius_[key.j], inverse_inertia_[key.i], inverse_inertia_[key.j],
                              free_lanes_[key.i], free_lanes_[key.j]});
       found = law_of_classes_.emplace(pair_class, static_cast<int>(laws_.size()) - 1).first;

@@ -196,21 +196,25 @@ void ParticleSystem::advance(long steps) {
 }
 
 // Each body: gravity, then its contacts in key order (System's order of additions): first the
-// slots it is j of (+F, torque_j), then those it is i of (-F, torque_i). Summed in locals and
-// stored once (a store to force_ inside the loop would make the compiler reload every array's
-// address after it). A slot that does not touch holds +0 loads and torques, and adding them is
-// adding nothing, to the bit: a sum that starts at +0 never becomes -0 in round-to-nearest (x + y
-// is -0 only when both are -0), and s + (+0) = s - (+0) = s for every other s. So the sums need not
-// ask which slots touch, and equal System's, which adds the touching contacts only. Then the
-// angular velocity each body would reach under these loads (the rolling pass reads it).
+// slots it is j of (+F, torque_j, which is torque_i for equal arms: equal_arms_), then those it is
+// i of (-F, torque_i). Summed in locals and stored once (a store to force_ inside the loop would
+// make the compiler reload every array's address after it). A slot that does not touch holds +0
+// loads and torques, and adding them is adding nothing, to the bit: a sum that starts at +0 never
+// becomes -0 in round-to-nearest (x + y is -0 only when both are -0), and s + (+0) = s - (+0) = s
+// for every other s. So the sums need not ask which slots touch, and equal System's, which adds
+// the touching contacts only. Then the angular velocity each body would reach under these loads
+// (the rolling pass reads it).
 void ParticleSystem::force_sums() {
   const bool gravity_on = time_ >= settings_.gravity_start;
   const int* entries = body_slots_.data();
   const double dt = settings_.dt;
   const double *fx = slots_.force_on_j[0].data(), *fy = slots_.force_on_j[1].data(), *fz = slots_.force_on_j[2].data();
   const double *tix = slots_.torque_i[0].data(), *tiy = slots_.torque_i[1].data(), *tiz = slots_.torque_i[2].data();
-  const double *tjx = slots_.torque_j[0].data(), *tjy = slots_.torque_j[1].data(), *tjz = slots_.torque_j[2].data();
+  // a sphere is the j of sphere pairs only (a plate slot's j is its plate)
+  const bool pairs_store_j = !equal_arms_;
   detail::team_for(static_cast<long>(specs_.size()), splits_.forces, [&](long k) {
+    const std::vector<double>* on_j = plate_[k] || pairs_store_j ? slots_.torque_j : slots_.torque_i;
+    const double *tjx = on_j[0].data(), *tjy = on_j[1].data(), *tjz = on_j[2].data();
     double x = 0.0, y = 0.0, z = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
     if (gravity_on && free_[k]) {
       const Vec3& g = settings_.gravity;

@@ -264,6 +264,36 @@ TEST(ParticleSystem, AdvanceGivesTheBitsOfIntegrateThenComputeForces) {
   }
 }
 
+// What ParticleSystem's equal_arms_ rests on: for two spheres of one radius the torque on j,
+// (-r n) x F, is the torque on i, (r n) x (-F), to the bit (a negation is exact), so a pair slot of
+// equal spheres stores only the one. 10,000 random contacts of equal spheres, Hertz with history;
+// and a pair of unequal spheres, whose torques differ.
+TEST(ParticleSystem, EqualSpheresHaveTheSameTorqueOnBothToTheBit) {
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const Settings settings = hertz_settings();
+  const PairLaw law = make_pair_law(sphere(Vec3::Zero(), 0.5e-3, glass()), sphere(Vec3::Zero(), 0.5e-3, glass()), settings);
+  auto forces = [&](double radius_i, double radius_j) {
+    const Vec3 axis = Vec3(unit(random), unit(random), unit(random)).normalized();
+    const BodyKinematics i{Vec3::Zero(), Vec3(unit(random), unit(random), unit(random)) * 0.1,
+                           Vec3(unit(random), unit(random), unit(random)) * 100.0};
+    const BodyKinematics j{axis * (radius_i + radius_j) * (1.0 - 1e-3 * (1.0 + unit(random))),
+                           Vec3(unit(random), unit(random), unit(random)) * 0.1,
+                           Vec3(unit(random), unit(random), unit(random)) * 100.0};
+    const ContactGeometry g = sphere_sphere(i, radius_i, j, radius_j);
+    ContactState state{Vec3(unit(random), unit(random), unit(random)) * 1e-7, 0.1};
+    return contact_forces(law, g, state, settings);
+  };
+  for (int n = 0; n < 10000; ++n) {
+    const double r = 0.5e-3 * (1.0 + 0.2 * unit(random));
+    const ContactForces f = forces(r, r);
+    ASSERT_EQ(f.torque_i, f.torque_j) << n;
+    ASSERT_NE(f.torque_i, Vec3::Zero()) << n;
+  }
+  const ContactForces unequal = forces(0.5e-3, 0.4e-3);
+  EXPECT_NE(unequal.torque_i, unequal.torque_j);
+}
+
 TEST(ParticleSystem, ContactDetailsChangeNoBit) {
   const std::vector<Body> bodies = random_cloud(600, 31, true);
   ParticleSystem kept(bodies, hertz_settings()), bare(bodies, hertz_settings());

@@ -182,6 +182,9 @@ class ParticleSystem {
   std::vector<LawBodies> law_bodies_;              // laws_[k]'s bodies
   bool details_ = true;
   bool rolls_ = false, spins_ = false;  // some law has rolling, spinning friction (else those fields stay +0)
+  // every sphere-pair law has r_i = r_j: then a pair slot's torque on j, (-r n) x F, is its torque
+  // on i, (r n) x (-F), to the bit (a negation is exact, so (-a) b = a (-b)), and is not stored
+  bool equal_arms_ = true;
   std::vector<int> class_of_;                           // bodies equal in all a law depends on share a class
   std::map<std::pair<int, int>, int> law_of_classes_;   // (class i, class j) -> laws_ index
   Slots slots_;
