@@ -7,10 +7,12 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <barrier>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -52,7 +54,10 @@ double allocated_bytes() {
   return static_cast<double>(m.uordblks + m.hblkhd);
 }
 
-Measured run_solver_bench(const lammps::ManySpheres& deck, int threads, int lanes) {
+// `ready`, if given, runs once the system is built and before the clock starts (the two runs at
+// once wait there for each other, so that their timed windows overlap).
+Measured run_solver_bench(const lammps::ManySpheres& deck, int threads, int lanes,
+                          const std::function<void()>& ready = {}) {
   Measured m;
   m.code = "solver";
   m.threads = threads;
@@ -68,6 +73,7 @@ Measured run_solver_bench(const lammps::ManySpheres& deck, int threads, int lane
   };
   system.compute_forces();
   sample(0);
+  if (ready) ready();
   double seconds = 0.0;
   for (long n = 0; n < deck.steps;) {  // a thermo row every thermo_every steps and at the end
     const long batch = std::min<long>(deck.thermo_every, deck.steps - n);
@@ -209,8 +215,10 @@ int bench_command(const BenchOptions& options) {
   both.status = "unavailable";
   auto two_runs_at_once = [&] {
     Measured a, b;
-    std::thread other([&] { b = run_solver_bench(deck, 1, options.lanes); });
-    a = run_solver_bench(deck, 1, options.lanes);
+    std::barrier start(2);  // both built: the timed windows begin together
+    auto ready = [&] { start.arrive_and_wait(); };
+    std::thread other([&] { b = run_solver_bench(deck, 1, options.lanes, ready); });
+    a = run_solver_bench(deck, 1, options.lanes, ready);
     other.join();
     if (both.status == "ok" && a.particle_steps_per_s + b.particle_steps_per_s <= both.particle_steps_per_s) return;
     both = a;
