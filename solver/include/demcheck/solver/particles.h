@@ -14,7 +14,8 @@
 //   templates on Pack<W>, lanes.h), and every width gives the bits of one slot at a time; so does
 //   the integration, W bodies at a time;
 // - a force evaluation, and a batch of advance(n), is one OpenMP region whose passes are team loops
-//   split statically (parallel.h): one fork a batch, a barrier between passes.
+//   (parallel.h) split by each thread's measured speed (team_split.h): one fork a batch, a barrier
+//   between passes.
 // Spheres' orientations are not integrated (a sphere's contact geometry does not depend on it).
 #pragma once
 
