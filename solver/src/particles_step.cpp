@@ -171,8 +171,8 @@ void ParticleSystem::advance(long steps) {
         // of the step before ended with a barrier, and team_max has one before the passes.
 #pragma omp master
         tick();
-        const double largest =
-            detail::team_max(integrate_blocks(), splits_.integration, partial.data(), [&](long b) { return integrate_block(b); });
+        const double largest = detail::team_max(integrate_blocks(), splits_.integration, partial.data(),
+                                                [&](long b) { return integrate_block(b); });
         if (rebuild_due(largest)) {  // every thread: the passes run after the rebuild
 #pragma omp single nowait
           {

@@ -222,14 +222,13 @@ TEST(ParticleSystem, EveryPairWidthGivesTheBitsOfOneAtATime) {
 
 // Without contact details the bodies move the same, to the bit; only contacts() is unavailable.
 // advance(n) (n times integrate and compute_forces in one parallel region, leaving it for a rebuild)
-// gives the bits of the two calls, through many rebuilds (most of them inside a batch), on 2 threads
-// against 1, with rolling and spinning friction (inside a region a step's torque sums run in the
-// next step's integration).
+// gives the bits of the two calls, on 2 threads against 1, with rolling and spinning friction: with
+// a rebuild at nearly every step, and with regions of several steps.
 TEST(ParticleSystem, AdvanceGivesTheBitsOfIntegrateThenComputeForces) {
   std::vector<Body> bodies = random_cloud(1500, 13, true);
   for (Body& b : bodies) b.velocity *= 10.0;  // the crowded cloud flies apart: a rebuild every step
-  Material spinning = glass();  // rolling and, on half the spheres, spinning: the torque sums that
-  spinning.spinning_friction = 0.05;  // advance runs inside the next step's integration
+  Material spinning = glass();  // rolling and, on half the spheres, spinning: every pass of a step
+  spinning.spinning_friction = 0.05;
   for (std::size_t k = 1; k < bodies.size(); k += 2) bodies[k].material = spinning;
   // a thin skin: a rebuild every step or so; a thick one: fewer than one step in 2, so that most
   // regions run several steps
