@@ -21,11 +21,16 @@ find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)   # btScalar = double
 
+# core/: the vocabulary (plain data: vectors, model names, materials) every layer shares.
+add_library(demcheck_vocabulary INTERFACE)
+target_include_directories(demcheck_vocabulary INTERFACE core/include)
+target_link_libraries(demcheck_vocabulary INTERFACE Eigen3::Eigen)
+
 # solver/: the DEM solver library. Knows nothing of scenario files, references or reports.
 file(GLOB SOLVER_SOURCES CONFIGURE_DEPENDS solver/src/*.cpp)
 add_library(demcheck_solver STATIC ${SOLVER_SOURCES})
 target_include_directories(demcheck_solver PUBLIC solver/include)
-target_link_libraries(demcheck_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(demcheck_solver PUBLIC demcheck_vocabulary OpenMP::OpenMP_CXX)
 # sqrt without the errno branch, so that a repeated sqrt of one overlap is computed once: the
 # values are the same IEEE results (errno is never read).
 target_compile_options(demcheck_solver PUBLIC -fno-math-errno)
@@ -36,30 +41,45 @@ target_compile_options(demcheck_solver PUBLIC -ffp-contract=off)
 set_source_files_properties(solver/src/pair_pass_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
 set_source_files_properties(solver/src/pair_pass_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mfma")  # Eigen requires FMA beside AVX-512; no contraction (above)
 
-# Value types shared by the harness and the reference codes (scenario value, trajectory, rows), and
-# the plumbing every code uses: atomic file writes, subprocesses with a timeout.
-file(GLOB COMMON_SOURCES CONFIGURE_DEPENDS harness/src/common/*.cpp)
-add_library(demcheck_common STATIC ${COMMON_SOURCES})
-target_include_directories(demcheck_common PUBLIC harness/include)
-target_link_libraries(demcheck_common PUBLIC demcheck_solver fmt::fmt nlohmann_json::nlohmann_json)
+# core/: the value types every code and the harness share (the scenario value, trajectories,
+# divergence rows, the seam a reference code plugs into) and the plumbing every code uses (atomic
+# file writes, subprocesses with a timeout). It does not depend on the solver.
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS core/src/*.cpp)
+add_library(demcheck_core STATIC ${CORE_SOURCES})
+target_link_libraries(demcheck_core PUBLIC demcheck_vocabulary fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_options(demcheck_core PUBLIC -ffp-contract=off -fno-math-errno)  # as the solver: the same arithmetic everywhere
 
-# references/<code>/: one library per code; each knows its own code only.
+# references/<code>/: one library per code; each knows its own code only, and none knows the solver
+# (cmake/check_independence.cmake, run on every build before any reference compiles; and below, at
+# configure time, the references' link libraries).
+add_custom_target(demcheck_independence_check
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_independence.cmake
+  COMMENT "Checking that references/ uses neither the solver nor the harness")
+set(DEMCHECK_REFERENCES "")
 function(demcheck_reference name)
   file(GLOB sources CONFIGURE_DEPENDS references/${name}/src/*.cpp)
   if(sources)
     add_library(demcheck_${name} STATIC ${sources})
     target_include_directories(demcheck_${name} PUBLIC references/${name}/include)
-    target_link_libraries(demcheck_${name} PUBLIC demcheck_common ${ARGN})
+    target_link_libraries(demcheck_${name} PUBLIC demcheck_core ${ARGN})
+    add_dependencies(demcheck_${name} demcheck_independence_check)
   else()  # a code whose adapter has no sources yet
     add_library(demcheck_${name} INTERFACE)
     target_include_directories(demcheck_${name} INTERFACE references/${name}/include)
-    target_link_libraries(demcheck_${name} INTERFACE demcheck_common ${ARGN})
+    target_link_libraries(demcheck_${name} INTERFACE demcheck_core ${ARGN})
   endif()
+  foreach(library IN ITEMS ${ARGN})
+    if(library MATCHES "^demcheck_(solver|harness)$")
+      message(FATAL_ERROR "references/${name} links ${library}: a reference code must not use the solver or the harness")
+    endif()
+  endforeach()
+  set(DEMCHECK_REFERENCES ${DEMCHECK_REFERENCES} demcheck_${name} PARENT_SCOPE)
 endfunction()
-demcheck_reference(analytic)
-demcheck_reference(lammps)
+demcheck_reference(parameterisation)
+demcheck_reference(analytic demcheck_parameterisation)
+demcheck_reference(lammps demcheck_parameterisation)
 demcheck_reference(yade)
-demcheck_reference(bullet PkgConfig::BULLET)
+demcheck_reference(bullet demcheck_parameterisation PkgConfig::BULLET)
 demcheck_reference(chrono)
 
 # harness/: scenario parsing, runners, observables, comparison, divergence table.
@@ -67,7 +87,7 @@ file(GLOB HARNESS_SOURCES CONFIGURE_DEPENDS harness/src/*.cpp)
 list(FILTER HARNESS_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(demcheck_harness STATIC ${HARNESS_SOURCES})
 target_include_directories(demcheck_harness PUBLIC harness/include)
-target_link_libraries(demcheck_harness PUBLIC demcheck_common demcheck_analytic demcheck_lammps
+target_link_libraries(demcheck_harness PUBLIC demcheck_core demcheck_solver demcheck_analytic demcheck_lammps
   demcheck_yade demcheck_bullet demcheck_chrono tomlplusplus::tomlplusplus Threads::Threads
   SQLite::SQLite3)
 target_compile_definitions(demcheck_harness PUBLIC

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "demcheck/harness/file_io.h"
+#include "demcheck/core/file_io.h"
 #include "demcheck/harness/verify.h"
 
 namespace demcheck {

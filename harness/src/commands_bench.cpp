@@ -20,7 +20,7 @@
 
 #include "bench_deck.h"
 #include "demcheck/harness/commands.h"
-#include "demcheck/harness/file_io.h"
+#include "demcheck/core/file_io.h"
 
 namespace demcheck {
 

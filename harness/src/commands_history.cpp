@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "demcheck/harness/commands.h"
-#include "demcheck/harness/file_io.h"
+#include "demcheck/core/file_io.h"
 #include "demcheck/harness/history.h"
 #include "demcheck/harness/report.h"
 #include "demcheck/harness/report_data.h"

@@ -13,7 +13,7 @@
 
 #include "demcheck/bullet/bullet.h"
 #include "demcheck/lammps/lammps.h"
-#include "demcheck/harness/subprocess.h"
+#include "demcheck/core/subprocess.h"
 #include "demcheck/yade/yade.h"
 #include "observables_util.h"
 
@@ -42,23 +42,40 @@ std::vector<NormalModel> models_of(const Scenario& s) {
 
 // One group through a reference code. An adapter that throws or returns a wrong number of cases
 // gives `failed` rows naming the work folder, never an aborted run.
+// A case that uses a feature the code has not declared (its allow-list, capabilities.h) is
+// unavailable with the reason and never reaches the adapter.
 std::vector<RunOutput> run_group_checked(const ReferenceCode& code, const std::vector<Case>& group,
                                          const ReferenceContext& context) {
-  std::vector<RunOutput> outputs;
+  std::vector<RunOutput> outputs(group.size());
+  std::vector<Case> declared;
+  std::vector<std::size_t> declared_index;
+  for (std::size_t k = 0; k < group.size(); ++k) {
+    const std::string reason = undeclared_features(demcheck::code_label(code.name, code.variant), code.capabilities, group[k]);
+    if (reason.empty()) {
+      declared.push_back(group[k]);
+      declared_index.push_back(k);
+    } else {
+      outputs[k].status = "unavailable";
+      outputs[k].log = reason;
+    }
+  }
+  if (declared.empty()) return outputs;
+  std::vector<RunOutput> ran;
   std::string failure;
   try {
-    outputs = code.run_group(group, context);
-    if (outputs.size() != group.size()) failure = "the adapter returned a wrong number of cases";
+    ran = code.run_group(declared, context);
+    if (ran.size() != declared.size()) failure = "the adapter returned a wrong number of cases";
   } catch (const std::exception& e) {
     failure = std::string("the adapter threw: ") + e.what();
   }
   if (!failure.empty()) {
-    outputs.assign(group.size(), RunOutput{});
-    for (RunOutput& o : outputs) {
+    ran.assign(declared.size(), RunOutput{});
+    for (RunOutput& o : ran) {
       o.status = "failed";
       o.log = failure + "; work folder: " + context.work_dir;
     }
   }
+  for (std::size_t k = 0; k < declared.size(); ++k) outputs[declared_index[k]] = std::move(ran[k]);
   return outputs;
 }
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
-#include "demcheck/harness/case.h"
+#include "demcheck/core/case.h"
 #include "demcheck/harness/observables.h"
-#include "demcheck/harness/trajectory.h"
+#include "demcheck/core/trajectory.h"
 
 namespace demcheck::obs {
 

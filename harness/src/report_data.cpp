@@ -13,8 +13,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "demcheck/harness/file_io.h"
-#include "demcheck/harness/subprocess.h"
+#include "demcheck/core/file_io.h"
+#include "demcheck/core/subprocess.h"
 #include "demcheck/harness/verify.h"
 #include "observables_util.h"
 

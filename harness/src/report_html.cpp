@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "demcheck/harness/file_io.h"
+#include "demcheck/core/file_io.h"
 #include "demcheck/harness/report.h"
 
 namespace demcheck {

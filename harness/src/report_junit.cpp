@@ -7,7 +7,7 @@
 #include <map>
 #include <string>
 
-#include "demcheck/harness/file_io.h"
+#include "demcheck/core/file_io.h"
 #include "demcheck/harness/report.h"
 
 namespace demcheck {

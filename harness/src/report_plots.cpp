@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "demcheck/harness/report.h"
-#include "demcheck/harness/subprocess.h"
+#include "demcheck/core/subprocess.h"
 
 namespace demcheck {
 

@@ -1,6 +1,6 @@
 #include "demcheck/harness/results_io.h"
 
-#include "demcheck/harness/file_io.h"
+#include "demcheck/core/file_io.h"
 
 #include <fmt/format.h>
 

@@ -20,27 +20,11 @@ constexpr double kPerpendicularTolerance = 1e-9;
 constexpr std::array<std::string_view, 7> kMaterialKeys{
     "young", "poisson", "restitution", "friction", "rolling_friction", "spinning_friction", "cohesion"};
 
-constexpr std::array<Keyword<CohesionModel>, 4> kCohesionModels{{
-    {"none", CohesionModel::none},
-    {"constant", CohesionModel::constant},
-    {"dmt", CohesionModel::dmt},
-    {"perko", CohesionModel::perko},
-}};
 constexpr std::array<std::string_view, 6> kCohesionKeys{
     "model", "force", "coefficient", "hamaker", "cleanliness", "separation"};
 constexpr std::array<std::string_view, 5> kCohesionParameters{
     "force", "coefficient", "hamaker", "cleanliness", "separation"};
 
-constexpr std::array<Keyword<Shape>, 3> kShapes{{
-    {"sphere", Shape::sphere},
-    {"plate", Shape::plate},
-    {"box", Shape::box},
-}};
-constexpr std::array<Keyword<Motion>, 3> kMotions{{
-    {"free", Motion::free},
-    {"fixed", Motion::fixed},
-    {"prescribed", Motion::prescribed},
-}};
 constexpr std::array<std::string_view, 12> kBodyKeys{
     "shape",    "material", "radius",   "mass",             "half_extents", "corner_radius",
     "position", "normal",   "velocity", "angular_velocity", "motion",       "impact"};
@@ -85,9 +69,9 @@ void refuse_keys(const Section& s, std::span<const std::string_view> candidates,
 Cohesion read_cohesion(const Section& s) {
   s.allow_only(kCohesionKeys);
   Cohesion c;
-  c.model = s.keyword("model", kCohesionModels);
+  c.model = s.keyword("model", kCohesionModelNames);
   refuse_keys(s, kCohesionParameters, cohesion_keys_of(c.model),
-              fmt::format("cohesion model \"{}\"", name_of(kCohesionModels, c.model)));
+              fmt::format("cohesion model \"{}\"", name_of(kCohesionModelNames, c.model)));
   switch (c.model) {
     case CohesionModel::none: break;
     case CohesionModel::constant: c.constant_force = s.number("force", kNonNegative); break;
@@ -133,13 +117,13 @@ Vec3 read_impact(const Section& s) {
 
 void read_motion(const Section& s, BodySpec& b) {
   if (b.shape == Shape::plate) {
-    b.motion = s.keyword_or("motion", kMotions, Motion::fixed);
+    b.motion = s.keyword_or("motion", kMotionNames, Motion::fixed);
     if (b.motion != Motion::fixed) {
       s.fail("motion", fmt::format("expected \"fixed\" for a plate (plates never move), got {}",
                                    describe(*s.find("motion"))));
     }
   } else {
-    b.motion = s.keyword_or("motion", kMotions, Motion::free);
+    b.motion = s.keyword_or("motion", kMotionNames, Motion::free);
   }
 
   if (s.has("impact") && s.has("velocity")) {
@@ -168,8 +152,8 @@ BodySpec read_body(const std::string& name, const Section& s,
   s.allow_only(kBodyKeys);
   BodySpec b;
   b.name = name;
-  b.shape = s.keyword("shape", kShapes);
-  refuse_keys(s, kShapeKeys, shape_keys_of(b.shape), fmt::format("a {}", name_of(kShapes, b.shape)));
+  b.shape = s.keyword("shape", kShapeNames);
+  refuse_keys(s, kShapeKeys, shape_keys_of(b.shape), fmt::format("a {}", name_of(kShapeNames, b.shape)));
 
   b.material = read_material_name(s, materials);
 

@@ -39,21 +39,7 @@ struct IntBound {
   std::int64_t hi = std::numeric_limits<int>::max();
 };
 
-// A word of the file and the enum value it stands for.
-template <class E>
-struct Keyword {
-  std::string_view name;
-  E value;
-};
-
-// The word of `value` in `words`.
-template <class E, std::size_t N>
-std::string_view name_of(const std::array<Keyword<E>, N>& words, E value) {
-  for (const Keyword<E>& w : words) {
-    if (w.value == value) return w.name;
-  }
-  return "?";
-}
+// Keyword<E> and name_of: core/vocabulary.h (one name table per category).
 
 // Expectation texts: "a number > 0", "an integer in [0, 12]", "one of hooke, hertz, flores".
 std::string expect_number(Bound b);

@@ -10,21 +10,6 @@ namespace demcheck::scenario_detail {
 
 namespace {
 
-constexpr std::array<Keyword<NormalModel>, 3> kModels{{
-    {"hooke", NormalModel::hooke},
-    {"hertz", NormalModel::hertz},
-    {"flores", NormalModel::flores},
-}};
-
-constexpr std::array<Keyword<TangentialMode>, 2> kTangentialModes{{
-    {"multistep", TangentialMode::multistep},
-    {"onestep", TangentialMode::onestep},
-}};
-constexpr std::array<Keyword<CoulombReset>, 2> kCoulombResets{{
-    {"spring", CoulombReset::spring},
-    {"spring_and_dashpot", CoulombReset::spring_and_dashpot},
-}};
-
 constexpr std::array<TestKind, 8> kTestKinds{
     TestKind::stack,   TestKind::cohesion, TestKind::normal_impact, TestKind::oblique_impact,
     TestKind::sliding, TestKind::rolling,  TestKind::spinning,      TestKind::settling,
@@ -84,15 +69,16 @@ std::vector<NormalModel> read_run(const Section& root, Case& c) {
   const Section run = root.section("run");
   run.allow_only(kRunKeys);
 
-  const std::string models_expected = "a non-empty array of " + join(model_names({
-      NormalModel::hooke, NormalModel::hertz, NormalModel::flores}));
+  std::vector<NormalModel> every_model;
+  for (const auto& word : kNormalModelNames) every_model.push_back(word.value);
+  const std::string models_expected = "a non-empty array of " + join(model_names(every_model));
   const toml::node* models_node = run.find("models");
   if (models_node == nullptr) run.fail_missing("models", models_expected);
   const toml::array& array = run.reader().array(*models_node, run.key("models"), models_expected);
   std::vector<NormalModel> models;
   for (std::size_t k = 0; k < array.size(); ++k) {
     const std::string key = fmt::format("{}[{}]", run.key("models"), k);
-    const NormalModel m = run.reader().keyword(array[k], key, kModels);
+    const NormalModel m = run.reader().keyword(array[k], key, kNormalModelNames);
     if (std::find(models.begin(), models.end(), m) != models.end()) {
       run.reader().fail_at(array[k], key,
                            fmt::format("expected each model at most once, got \"{}\" again", to_string(m)));
@@ -101,8 +87,8 @@ std::vector<NormalModel> read_run(const Section& root, Case& c) {
   }
 
   const Case defaults;
-  c.tangential = run.keyword_or("tangential", kTangentialModes, defaults.tangential);
-  c.coulomb_reset = run.keyword_or("coulomb_reset", kCoulombResets, defaults.coulomb_reset);
+  c.tangential = run.keyword_or("tangential", kTangentialModeNames, defaults.tangential);
+  c.coulomb_reset = run.keyword_or("coulomb_reset", kCoulombResetNames, defaults.coulomb_reset);
   c.no_tension = run.boolean_or("no_tension", defaults.no_tension);
   c.characteristic_velocity =
       run.number_or("characteristic_velocity", kPositive, defaults.characteristic_velocity);

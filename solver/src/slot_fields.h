@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "demcheck/solver/types.h"
+#include "demcheck/core/vocabulary.h"
 
 namespace demcheck::solver::detail {
 

@@ -17,7 +17,7 @@
 
 #include "demcheck/harness/report.h"
 #include "demcheck/harness/results_io.h"
-#include "demcheck/harness/subprocess.h"
+#include "demcheck/core/subprocess.h"
 
 namespace demcheck {
 namespace {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "demcheck/harness/subprocess.h"
+#include "demcheck/core/subprocess.h"
 
 namespace demcheck {
 namespace {

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "../../references/lammps/src/mapping.h"
-#include "demcheck/harness/subprocess.h"
+#include "demcheck/core/subprocess.h"
 #include "demcheck/lammps/bench.h"
 
 namespace demcheck::lammps {

@@ -13,7 +13,7 @@
 
 #include "demcheck/harness/observables.h"
 #include "demcheck/harness/scenario.h"
-#include "demcheck/harness/subprocess.h"
+#include "demcheck/core/subprocess.h"
 #include "demcheck/yade/yade.h"
 
 namespace demcheck {

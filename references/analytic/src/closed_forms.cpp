@@ -17,45 +17,6 @@ constexpr double restitution_floor = std::numeric_limits<double>::epsilon();
 
 }  // namespace
 
-// P-eq app_R
-double effective_radius(double r_i, double r_j) { return 1.0 / (1.0 / r_i + 1.0 / r_j); }
-
-// P-eq app_M
-double effective_mass(double m_i, double m_j) { return 1.0 / (1.0 / m_i + 1.0 / m_j); }
-
-// P-eq app_E: E* = ((1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j)^-1
-double effective_young(double young_i, double poisson_i, double young_j, double poisson_j) {
-  return 1.0 / ((1.0 - poisson_i * poisson_i) / young_i + (1.0 - poisson_j * poisson_j) / young_j);
-}
-
-// SPEC 1, corrected P-eq app_G: G* = (2(2 - nu_i)(1 + nu_i)/E_i + 2(2 - nu_j)(1 + nu_j)/E_j)^-1
-double effective_shear(double young_i, double poisson_i, double young_j, double poisson_j) {
-  const double compliance_i = 2.0 * (2.0 - poisson_i) * (1.0 + poisson_i) / young_i;
-  const double compliance_j = 2.0 * (2.0 - poisson_j) * (1.0 + poisson_j) / young_j;
-  return 1.0 / (compliance_i + compliance_j);
-}
-
-// P-eq app_hooke: k_n = 16/15 E* sqrt(R) (15 M v_c^2 / (16 E* sqrt(R)))^(1/5)
-double hooke_stiffness(double effective_young, double effective_radius, double effective_mass,
-                       double characteristic_velocity) {
-  const double e_sqrt_r = effective_young * std::sqrt(effective_radius);
-  const double v2 = characteristic_velocity * characteristic_velocity;
-  return 16.0 / 15.0 * e_sqrt_r * std::pow(15.0 * effective_mass * v2 / (16.0 * e_sqrt_r), 0.2);
-}
-
-// P-eq app_hertz: k_n = 4/3 E* sqrt(R)
-double hertz_stiffness(double effective_young, double effective_radius) {
-  return 4.0 / 3.0 * effective_young * std::sqrt(effective_radius);
-}
-
-// P-eq app_hooke: g_n = sqrt(4 M k_n / (1 + (pi / ln e)^2)); SPEC 2 limits for e = 0 and e = 1.
-double hooke_damping(double effective_mass, double normal_stiffness, double restitution) {
-  if (restitution >= 1.0) return 0.0;
-  const double log_e = std::log(std::max(restitution, restitution_floor));
-  const double ratio = pi / log_e;
-  return std::sqrt(4.0 * effective_mass * normal_stiffness / (1.0 + ratio * ratio));
-}
-
 // P-eq app_hooke at rest: k_n d = F
 double hooke_static_overlap(double load, double normal_stiffness) {
   return load / normal_stiffness;
@@ -69,29 +30,6 @@ double hertz_static_overlap(double load, double normal_stiffness) {
 // P-eq app_flores at rest: k_n d^(3/2) = F (the hysteresis term vanishes with v_n)
 double flores_static_overlap(double load, double normal_stiffness) {
   return std::pow(load / normal_stiffness, 2.0 / 3.0);
-}
-
-// SPEC 2 table
-double normal_stiffness(NormalModel model, const PairStiffness& pair) {
-  switch (model) {
-    case NormalModel::hooke:
-      return hooke_stiffness(pair.effective_young, pair.effective_radius, pair.effective_mass,
-                             pair.characteristic_velocity);
-    case NormalModel::hertz:
-    case NormalModel::flores:
-      return hertz_stiffness(pair.effective_young, pair.effective_radius);
-  }
-  throw std::invalid_argument("normal_stiffness: unknown normal model");
-}
-
-double static_overlap(NormalModel model, double load, const PairStiffness& pair) {
-  const double k_n = normal_stiffness(model, pair);
-  switch (model) {
-    case NormalModel::hooke: return hooke_static_overlap(load, k_n);
-    case NormalModel::hertz: return hertz_static_overlap(load, k_n);
-    case NormalModel::flores: return flores_static_overlap(load, k_n);
-  }
-  throw std::invalid_argument("static_overlap: unknown normal model");
 }
 
 // 1/2 M v^2 = 8/15 E* sqrt(R) d_max^(5/2)  ->  d_max = (15 M v^2 / (16 E* sqrt(R)))^(2/5)
@@ -175,11 +113,6 @@ RollingPrediction rolling(double initial_speed, double friction, double rolling_
   return out;
 }
 
-// SPEC 5: against a plate r_c = sqrt(2 r d - d^2)
-double flat_contact_radius(double radius, double overlap) {
-  return std::sqrt(2.0 * radius * overlap - overlap * overlap);
-}
-
 // P-eq chrono_spin: |M_t| = mu_t r_c |F_n|
 double spinning_torque(double spinning_friction, double contact_radius, double normal_force) {
   return spinning_friction * contact_radius * std::abs(normal_force);
@@ -188,31 +121,6 @@ double spinning_torque(double spinning_friction, double contact_radius, double n
 // I dw/dt = -M_t  ->  t = I w0 / M_t
 double spin_stop_time(double inertia, double initial_spin, double torque) {
   return inertia * std::abs(initial_spin) / torque;
-}
-
-// P-eq chrono_fc_dmt: F_c = C_2 sqrt(R)
-double dmt_cohesion_force(double dmt_coefficient, double effective_radius) {
-  return dmt_coefficient * std::sqrt(effective_radius);
-}
-
-// P-eq chrono_fc_perko, chrono_fc_perko_c: F_c = A S^2 / (48 Omega^2) R
-double perko_cohesion_force(double hamaker, double cleanliness, double separation,
-                            double effective_radius) {
-  const double c3 = hamaker * cleanliness * cleanliness / (48.0 * separation * separation);
-  return c3 * effective_radius;
-}
-
-// SPEC 4: constant C_1, DMT, Perko
-double cohesion_force(const Cohesion& cohesion, double effective_radius) {
-  switch (cohesion.model) {
-    case CohesionModel::none: return 0.0;
-    case CohesionModel::constant: return cohesion.constant_force;
-    case CohesionModel::dmt: return dmt_cohesion_force(cohesion.dmt_coefficient, effective_radius);
-    case CohesionModel::perko:
-      return perko_cohesion_force(cohesion.hamaker, cohesion.cleanliness, cohesion.separation,
-                                  effective_radius);
-  }
-  throw std::invalid_argument("cohesion_force: unknown cohesion model");
 }
 
 // SPEC 7 test 2: holds iff F_c > m g; F_c == m g is reported, not asserted.

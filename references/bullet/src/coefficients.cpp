@@ -4,8 +4,7 @@
 #include <limits>
 
 #include "demcheck/bullet/bullet.h"
-#include "demcheck/solver/material.h"
-#include "demcheck/solver/normal.h"
+#include "demcheck/parameterisation/parameterisation.h"
 
 namespace demcheck::bullet {
 
@@ -31,16 +30,12 @@ double static_overlap_on_plate(const Case& c, int body, int plate) {
   const BodySpec& sphere = c.bodies[static_cast<std::size_t>(body)];
   const Material& ms = c.materials.at(sphere.material);
   const Material& mp = c.materials.at(c.bodies[static_cast<std::size_t>(plate)].material);
-  const double young = solver::effective_young(ms, mp);  // SPEC 1
+  const double young = parameterisation::effective_young(ms.young, ms.poisson, mp.young, mp.poisson);
   const double radius = sphere.radius;  // R = r_i against a plate (SPEC 1)
   const double mass = sphere.mass;      // M = m_i against a plate
-  const double restitution = solver::mix(ms, mp).restitution;
   const double load = mass * c.gravity.norm();
-  // SPEC 2, the solver's stiffnesses (normal.h). Hooke: d = F / k_n.
-  if (c.model == NormalModel::hooke)
-    return load / solver::hooke_normal(young, radius, mass, restitution, c.characteristic_velocity).stiffness;
-  // Hertz and Flores share k_n = 4/3 E* sqrt(R); static F = k_n d^(3/2).
-  return std::pow(load / solver::hertz_normal(young, radius, mass, restitution).stiffness, 2.0 / 3.0);
+  // Hooke d = F / k_n; Hertz and Flores share k_n = 4/3 E* sqrt(R), static F = k_n d^(3/2).
+  return parameterisation::static_overlap(c.model, load, {young, radius, mass, c.characteristic_velocity});
 }
 
 PairCoefficients pair_coefficients(const Case& c, int a, int b) {
@@ -50,8 +45,8 @@ PairCoefficients pair_coefficients(const Case& c, int a, int b) {
   const Material& mb = c.materials.at(body_b.material);
   PairCoefficients p;
   // SPEC 1: a pair's friction, restitution (and rolling, spinning coefficients) are the minimum of
-  // the two materials' values (Chrono's rule, solver::mix).
-  const solver::PairCoefficients mixed = solver::mix(ma, mb);
+  // the two materials' values (Chrono's rule).
+  const parameterisation::MixedCoefficients mixed = parameterisation::mixed_coefficients(ma, mb);
   p.restitution = mixed.restitution;
   p.friction = mixed.friction;
   // SPEC 5: |M_r| = mu_r r_i |F_n|; Bullet applies one torque to both bodies, so the lever is the

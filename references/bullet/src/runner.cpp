@@ -112,6 +112,28 @@ std::string version() {
   return fmt::format("Bullet {}.{:02d} (float64, in process)", v / 100, v % 100);
 }
 
+// What the rigid world expresses (docs/references/bullet.md). A rigid contact has no stiffness, so
+// the normal model, the tangential history and the Coulomb reset rule change nothing in it; finer
+// limits are checked per case by unavailable_reason.
+Capabilities capabilities() {
+  Capabilities c;
+  c.features = {"kind:stack", "kind:cohesion", "kind:normal_impact", "kind:oblique_impact", "kind:sliding", "kind:rolling", "kind:spinning",
+                "normal:hooke", "normal:hertz", "normal:flores", "tangential:multistep", "tangential:onestep",
+                "coulomb_reset:spring", "coulomb_reset:spring_and_dashpot", "no_tension", "shape:sphere",
+                "shape:plate", "shape:box", "motion:free", "motion:fixed", "plates:many", "rolling_friction",
+                "spinning_friction", "settle", "gravity_start"};
+  c.reasons = {
+      {"kind:settling", "a settling bed is not mapped to Bullet: the adapter steps its rigid world at the DEM time "
+                        "step, and a 255-body bed had not ended after 11 minutes (the solver settles it in 4 s)"},
+      {"cohesion:constant", "Bullet has no cohesion: a rigid contact cannot attract"},
+      {"cohesion:dmt", "Bullet has no cohesion: a rigid contact cannot attract"},
+      {"cohesion:perko", "Bullet has no cohesion: a rigid contact cannot attract"},
+      {"motion:prescribed", "prescribed motion is not implemented in the Bullet adapter"},
+      {"stop_when_settled", "the Bullet adapter has no [stop] on kinetic energy"},
+  };
+  return c;
+}
+
 ReferenceCode reference_code() {
   ReferenceCode code;
   code.name = "bullet";
@@ -119,6 +141,7 @@ ReferenceCode reference_code() {
       "the rigid-body limit: Bullet's impulse-based rigid solver (no overlap, no contact stiffness), not a soft "
       "contact; every normal model gives the same result";
   code.run_group = &run_group;
+  code.capabilities = capabilities();
   code.one_group_per_scenario = true;
   code.version = &version;
   // Scheduling hint (measured): ~5 us per case and step (the stack: 5.5 s for 1e6 steps).

@@ -1,4 +1,4 @@
-// Recorded columns -> our metric names (harness/include/demcheck/harness/observables.h), with the
+// Recorded columns -> our metric names (the observables every code reports, docs/report-data.md), with the
 // documented Chrono defects written as notes on the metrics they affect. The mapping table is in
 // data/MAPPING.md.
 #pragma once

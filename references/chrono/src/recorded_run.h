@@ -10,7 +10,7 @@
 #include <string>
 
 #include "csv_table.h"
-#include "demcheck/harness/case.h"
+#include "demcheck/core/case.h"
 
 namespace demcheck::chrono {
 

@@ -11,8 +11,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "demcheck/harness/file_io.h"
-#include "demcheck/harness/subprocess.h"
+#include "demcheck/core/file_io.h"
+#include "demcheck/core/subprocess.h"
 #include "demcheck/lammps/bench.h"
 #include "demcheck/lammps/lammps.h"
 

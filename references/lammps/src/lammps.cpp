@@ -13,8 +13,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "demcheck/harness/file_io.h"
-#include "demcheck/harness/subprocess.h"
+#include "demcheck/core/file_io.h"
+#include "demcheck/core/subprocess.h"
 #include "layout.h"
 
 namespace demcheck::lammps {
@@ -211,6 +211,31 @@ Launch lmp_launch(const std::vector<std::string>& arguments, int ranks) {
   return l;
 }
 
+// What the decks express (pair_style granular, fix wall/gran granular; docs/references/lammps.md).
+// Finer limits (one plate facing +z outside a settling bed, no torques between two spheres) are
+// checked per case by unavailable_reason.
+Capabilities capabilities() {
+  Capabilities c;
+  c.features = {"kind:stack", "kind:cohesion", "kind:normal_impact", "kind:oblique_impact", "kind:sliding", "kind:rolling", "kind:spinning", "kind:settling",
+                "normal:hooke", "normal:hertz", "tangential:multistep", "coulomb_reset:spring",
+                "coulomb_reset:spring_and_dashpot", "no_tension", "shape:sphere", "shape:plate", "motion:free",
+                "motion:fixed", "plates:many", "rolling_friction", "spinning_friction", "settle", "gravity_start",
+                "stop_when_settled"};
+  c.reasons = {
+      {"normal:flores", "LAMMPS 29Sep2021 pair granular has no Flores hysteretic damping (damping: velocity, "
+                        "mass_velocity, viscoelastic, tsuji)"},
+      {"tangential:onestep", "one-step tangential history (Chrono's OneStep) has no counterpart in LAMMPS "
+                             "(linear_nohistory is a dashpot only)"},
+      {"cohesion:constant", "LAMMPS has no constant cohesion force (its dmt/jkr cohesion grows with the radius and "
+                            "is tied to the normal law)"},
+      {"cohesion:perko", "LAMMPS has no Perko (van der Waals) cohesion"},
+      {"cohesion:dmt", "LAMMPS dmt pull-off is 2 pi gamma R (linear in R), ours C_2 sqrt(R): not mapped"},
+      {"shape:box", "LAMMPS granular has no box particle (spheres only)"},
+      {"motion:prescribed", "prescribed motion is not mapped by this adapter"},
+  };
+  return c;
+}
+
 ReferenceCode reference_code(Mapping mapping) {
   ReferenceCode code;
   code.name = "lammps";
@@ -222,6 +247,7 @@ ReferenceCode reference_code(Mapping mapping) {
     return run_group(group, context, mapping);
   };
   code.version = [] { return version(); };
+  code.capabilities = capabilities();
   code.input_key = [mapping](const std::vector<Case>& group) { return input_key(group, mapping); };
   // Scheduling hints (measured): ~0.3 s to start lmp, ~2 us per case and step with text dumps.
   code.start_seconds = 0.3;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "demcheck/solver/material.h"
+#include "demcheck/parameterisation/parameterisation.h"
 #include "mapping.h"
 
 namespace demcheck::lammps::detail {
@@ -144,7 +144,7 @@ Layout make_layout(const std::vector<Case>& group, Mapping mapping) {
         }
         block.walls[static_cast<std::size_t>(wall)].atoms.push_back(id);
         block.walls[static_cast<std::size_t>(wall)].frictions.push_back(
-            solver::mix(c.materials.at(c.bodies[b].material), c.materials.at(c.bodies[plate].material)).friction);
+            parameterisation::mixed_coefficients(c.materials.at(c.bodies[b].material), c.materials.at(c.bodies[plate].material)).friction);
       }
       block.wall_of_atom.push_back(wall);
     }

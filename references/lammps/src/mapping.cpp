@@ -6,8 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "demcheck/solver/material.h"
-#include "demcheck/solver/normal.h"
+#include "demcheck/parameterisation/parameterisation.h"
 
 namespace demcheck::lammps::detail {
 
@@ -26,20 +25,22 @@ std::string g17(double v) { return fmt::format("{}", v); }
 
 double inertia(const BodySpec& b) { return kSphereInertiaFactor * b.mass * b.radius * b.radius; }
 
+namespace param = demcheck::parameterisation;
+
 struct Effective {
   double radius, mass, young, shear;
-  solver::PairCoefficients mixed;
+  param::MixedCoefficients mixed;
 };
 
 Effective effective(const Case& c, const BodySpec& i, const BodySpec& j, bool j_plate) {
   const Material& mi = c.materials.at(i.material);
   const Material& mj = c.materials.at(j.material);
   Effective e{};
-  e.radius = j_plate ? i.radius : solver::effective_radius(i.radius, j.radius);
-  e.mass = j_plate ? i.mass : solver::effective_mass(i.mass, j.mass);
-  e.young = solver::effective_young(mi, mj);
-  e.shear = solver::effective_shear(mi, mj);
-  e.mixed = solver::mix(mi, mj);
+  e.radius = j_plate ? i.radius : param::effective_radius(i.radius, j.radius);
+  e.mass = j_plate ? i.mass : param::effective_mass(i.mass, j.mass);
+  e.young = param::effective_young(mi.young, mi.poisson, mj.young, mj.poisson);
+  e.shear = param::effective_shear(mi.young, mi.poisson, mj.young, mj.poisson);
+  e.mixed = param::mixed_coefficients(mi, mj);
   return e;
 }
 
@@ -99,14 +100,8 @@ double tsuji_coefficient(double restitution) {
 double static_contact_radius(const Case& c, const BodySpec& body, const BodySpec& plate) {
   const Effective e = effective(c, body, plate, true);
   const double weight = body.mass * std::abs(c.gravity.dot(plate.normal.normalized()));
-  double overlap = 0.0;
-  if (c.model == NormalModel::hooke) {
-    const auto p = solver::hooke_normal(e.young, e.radius, e.mass, e.mixed.restitution, c.characteristic_velocity);
-    overlap = weight / p.stiffness;
-  } else {
-    const auto p = solver::hertz_normal(e.young, e.radius, e.mass, e.mixed.restitution);
-    overlap = std::pow(weight / p.stiffness, 2.0 / 3.0);
-  }
+  const double overlap =
+      param::static_overlap(c.model, weight, {e.young, e.radius, e.mass, c.characteristic_velocity});
   return std::sqrt(std::max(0.0, 2.0 * body.radius * overlap - overlap * overlap));
 }
 
@@ -118,9 +113,10 @@ std::string contact_coefficients(const Case& c, const BodySpec& i, const BodySpe
   if (c.model == NormalModel::hooke) {
     // F = kn delta - g_n v_n exactly (damping velocity), tangential spring k_t = k_n, dashpot
     // xgammat * g_n with xgammat = 1 (SPEC 3: g_t = g_n).
-    const auto p = solver::hooke_normal(e.young, e.radius, e.mass, e.mixed.restitution, c.characteristic_velocity);
-    text = fmt::format("hooke {} {} damping velocity tangential linear_history {} 1.0 {}", g17(p.stiffness),
-                       g17(p.damping), g17(p.stiffness), g17(mu));
+    const double kn = param::hooke_stiffness(e.young, e.radius, e.mass, c.characteristic_velocity);
+    const double damping = param::hooke_damping(e.mass, kn, e.mixed.restitution);
+    text = fmt::format("hooke {} {} damping velocity tangential linear_history {} 1.0 {}", g17(kn), g17(damping),
+                       g17(kn), g17(mu));
   } else if (c.model == NormalModel::hertz) {
     const double kn = 4.0 / 3.0 * e.young;  // LAMMPS: F = kn a delta, a = sqrt(R delta)
     const double kt = 8.0 * e.shear;        // LAMMPS mindlin: k_t a, ours 8 G* sqrt(R delta)

@@ -16,7 +16,7 @@
 
 #include <string>
 
-#include "demcheck/harness/case.h"
+#include "demcheck/core/case.h"
 #include "demcheck/lammps/lammps.h"
 
 namespace demcheck::lammps::detail {

@@ -1,4 +1,4 @@
-// From LAMMPS dump frames back to our Trajectory (conventions of harness/src/solver_runner.cpp).
+// From LAMMPS dump frames back to our Trajectory (the conventions every code's trajectory follows, core/trajectory.h).
 //
 // What LAMMPS reports and what is derived here:
 // - bodies: x, v, omega, f, torque straight from `dump custom` (minus the case's offset along y).
@@ -18,7 +18,7 @@
 #include <stdexcept>
 
 #include "demcheck/lammps/lammps.h"
-#include "demcheck/solver/material.h"
+#include "demcheck/parameterisation/parameterisation.h"
 #include "layout.h"
 
 namespace demcheck::lammps {
@@ -56,7 +56,7 @@ Trajectory detail::to_trajectory(const std::vector<Case>& group, std::size_t cas
   for (std::size_t k = 0; k < c.bodies.size(); ++k)
     if (c.bodies[k].shape == Shape::plate) plate = static_cast<int>(k);
   auto friction = [&](int i, int j) {
-    return solver::mix(c.materials.at(c.bodies[i].material), c.materials.at(c.bodies[j].material)).friction;
+    return parameterisation::mixed_coefficients(c.materials.at(c.bodies[i].material), c.materials.at(c.bodies[j].material)).friction;
   };
 
   Trajectory t;

@@ -13,8 +13,8 @@
 
 #include <fmt/format.h>
 
-#include "demcheck/harness/file_io.h"
-#include "demcheck/harness/subprocess.h"
+#include "demcheck/core/file_io.h"
+#include "demcheck/core/subprocess.h"
 #include "demcheck/yade/yade.h"
 
 namespace demcheck::yade {
@@ -122,12 +122,37 @@ std::string version() {
 
 }  // namespace
 
+// What the scripts express (docs/references/yade.md); finer limits are checked per case by map_case.
+Capabilities capabilities() {
+  Capabilities c;
+  c.features = {"kind:stack", "kind:cohesion", "kind:normal_impact", "kind:oblique_impact", "kind:sliding", "kind:rolling", "kind:spinning",
+                "normal:hooke", "normal:hertz", "tangential:multistep", "coulomb_reset:spring", "no_tension",
+                "shape:sphere", "shape:plate", "motion:free", "motion:fixed", "cohesion:constant",
+                "rolling_friction", "spinning_friction", "settle", "gravity_start"};
+  c.reasons = {
+      {"kind:settling", "the YADE adapter maps one plate and sets the Hertz law's rolling resistance contact by "
+                        "contact from Python: a settling bed is not mapped"},
+      {"normal:flores", "YADE has no Flores (hysteretic delta^(3/2)) normal law"},
+      {"tangential:onestep", "YADE's tangential laws always accumulate the displacement; no one-step mode"},
+      {"coulomb_reset:spring_and_dashpot", "YADE's Coulomb clip rescales the elastic shear force only "
+                                           "(coulomb_reset = spring)"},
+      {"shape:box", "no box-plate contact law in YADE matches a box with per-corner Hertz contacts"},
+      {"motion:prescribed", "prescribed motion is not mapped to YADE"},
+      {"plates:many", "more than one plate is not mapped to YADE"},
+      {"cohesion:dmt", "YADE has no DMT (C_2 sqrt R) cohesion law"},
+      {"cohesion:perko", "YADE has no Perko cohesion law"},
+      {"stop_when_settled", "the YADE adapter has no [stop] on kinetic energy"},
+  };
+  return c;
+}
+
 ReferenceCode reference_code() {
   ReferenceCode code;
   code.name = "yade";
   code.description = "YADE 2023.02a: Hertz-Mindlin, linear ViscElMat and CohFrict laws (soft contacts)";
   code.run_group = run_group;
   code.version = version;
+  code.capabilities = capabilities();
   // Scheduling hints (measured): ~1.3 s to start yade, ~11 us per case and step (engines + recorder).
   code.start_seconds = 1.3;
   // One process per scenario: each model's cases become scenes of their own law in one script,

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/harness/case.h"
+#include "demcheck/core/case.h"
 #include "demcheck/harness/progress.h"
-#include "demcheck/harness/reference.h"
-#include "demcheck/harness/results.h"
+#include "demcheck/core/reference.h"
+#include "demcheck/core/results.h"
 #include "demcheck/harness/verify.h"
 
 namespace demcheck {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/harness/results.h"
+#include "demcheck/core/results.h"
 #include "demcheck/harness/run_info.h"
 
 struct sqlite3;

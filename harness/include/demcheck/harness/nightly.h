@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "demcheck/harness/case.h"
-#include "demcheck/harness/results.h"
+#include "demcheck/core/case.h"
+#include "demcheck/core/results.h"
 
 namespace demcheck {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/harness/case.h"
-#include "demcheck/harness/trajectory.h"
+#include "demcheck/core/case.h"
+#include "demcheck/core/trajectory.h"
 
 namespace demcheck {
 

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "demcheck/harness/results.h"
+#include "demcheck/core/results.h"
 #include "demcheck/harness/run_info.h"
 
 #ifndef DEMCHECK_PLOT_SCRIPT  // set by CMake to the source tree's reports/plot.py

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "demcheck/harness/cross_code.h"
-#include "demcheck/harness/results.h"
+#include "demcheck/core/results.h"
 #include "demcheck/harness/run_info.h"
 
 namespace demcheck {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/harness/results.h"
+#include "demcheck/core/results.h"
 
 namespace demcheck {
 

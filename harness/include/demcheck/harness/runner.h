@@ -5,18 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/harness/case.h"
-#include "demcheck/harness/trajectory.h"
+#include "demcheck/core/case.h"
+#include "demcheck/core/run_output.h"
 
 namespace demcheck {
-
-struct RunOutput {
-  Trajectory trajectory;
-  std::vector<std::string> warnings;  // e.g. a time step above t_c/15
-  std::string status = "ok";          // "ok" | "unavailable" | "failed" (then `log` says why)
-  std::string log;                    // the reason, or the paths of the kept log and input
-  double wall_seconds = 0.0;          // this case's share of its process's wall time
-};
 
 // Runs the case through demcheck's own solver (solver/): a settling test through the many-body
 // path, every other test through the two-body path.

@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "demcheck/harness/case.h"
+#include "demcheck/core/case.h"
 
 namespace demcheck {
 
@@ -28,8 +28,5 @@ Scenario load_scenario(const std::string& path, const ScenarioOptions& options =
 // The same from text; `source_name` is the FILE of messages and Case::source_file.
 Scenario parse_scenario(std::string_view toml_text, const std::string& source_name,
                         const ScenarioOptions& options = {});
-
-// "stack", "cohesion", ... -> TestKind (the inverse of to_string(TestKind)); nullopt otherwise.
-std::optional<TestKind> parse_test_kind(std::string_view name);
 
 }  // namespace demcheck

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/harness/case.h"
+#include "demcheck/core/case.h"
 #include "demcheck/harness/observables.h"
-#include "demcheck/harness/results.h"
+#include "demcheck/core/results.h"
 #include "demcheck/harness/runner.h"
 
 namespace demcheck {

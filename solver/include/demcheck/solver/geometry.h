@@ -6,7 +6,7 @@
 #include <type_traits>
 
 #include "demcheck/solver/lanes.h"
-#include "demcheck/solver/types.h"
+#include "demcheck/core/vocabulary.h"
 
 namespace demcheck::solver {
 

@@ -7,21 +7,14 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/solver/types.h"
+#include "demcheck/core/vocabulary.h"
 
 namespace demcheck::solver {
 
 class ParticleSystem;  // particles.h
 
-struct CloudSpec {
-  long count = 0;
-  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // the region the centres may take, minus each radius
-  double mean_radius = 0.0;                   // [m]
-  double radius_std = 0.0;                    // [m] normal distribution...
-  double radius_cutoff = 0.0;                 // ...cut at mean +- cutoff (resampled outside) [m]
-  std::uint64_t seed = 1;
-  long max_attempts_per_sphere = 10000;
-};
+using demcheck::CloudSpec;  // core/vocabulary.h: the cloud a scenario asks for
+
 
 struct Cloud {
   std::vector<Vec3> centres;

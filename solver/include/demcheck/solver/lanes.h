@@ -17,7 +17,7 @@
 #include <immintrin.h>
 #endif
 
-#include "demcheck/solver/types.h"
+#include "demcheck/core/vocabulary.h"
 
 namespace demcheck::solver {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "demcheck/solver/types.h"
+#include "demcheck/core/vocabulary.h"
 
 namespace demcheck::solver {
 

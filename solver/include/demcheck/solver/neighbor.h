@@ -7,7 +7,7 @@
 #include <compare>
 #include <vector>
 
-#include "demcheck/solver/types.h"
+#include "demcheck/core/vocabulary.h"
 
 namespace demcheck::solver {
 

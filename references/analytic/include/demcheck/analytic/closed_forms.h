@@ -5,32 +5,30 @@
 
 #include <limits>
 
-#include "demcheck/solver/types.h"
+#include "demcheck/core/vocabulary.h"
+#include "demcheck/parameterisation/parameterisation.h"
 
 namespace demcheck::analytic {
 
 // A plate's radius and a plate's or fixed body's mass (SPEC section 1).
 inline constexpr double infinity = std::numeric_limits<double>::infinity();
 
-// ---- Effective values (SPEC 1) -------------------------------------------------------------
-// P-eq app_R: R = (1/r_i + 1/r_j)^-1; r_j = infinity (plate) gives R = r_i.
-double effective_radius(double r_i, double r_j);
-// P-eq app_M: M = (1/m_i + 1/m_j)^-1; m_j = infinity (plate, fixed body) gives M = m_i.
-double effective_mass(double m_i, double m_j);
-// P-eq app_E: E* = ((1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j)^-1.
-double effective_young(double young_i, double poisson_i, double young_j, double poisson_j);
-// SPEC 1 (corrected P-eq app_G, Mindlin): G* = (2(2 - nu_i)(1 + nu_i)/E_i + 2(2 - nu_j)(1 + nu_j)/E_j)^-1.
-double effective_shear(double young_i, double poisson_i, double young_j, double poisson_j);
+// The effective values, stiffnesses, damping and cohesion laws are the parameterisation's (the
+// module every reference takes its inputs from, written apart from the solver).
+using parameterisation::cohesion_force;
+using parameterisation::effective_mass;
+using parameterisation::effective_radius;
+using parameterisation::effective_shear;
+using parameterisation::effective_young;
+using parameterisation::flat_contact_radius;
+using parameterisation::hertz_stiffness;
+using parameterisation::hooke_damping;
+using parameterisation::hooke_stiffness;
+using parameterisation::normal_stiffness;
+using parameterisation::PairStiffness;
+using parameterisation::static_overlap;
 
-// ---- Normal stiffness, damping and static overlap (SPEC 2) -------------------------------
-// P-eq app_hooke: k_n = 16/15 E* sqrt(R) (15 M v_c^2 / (16 E* sqrt(R)))^(1/5).
-double hooke_stiffness(double effective_young, double effective_radius, double effective_mass,
-                       double characteristic_velocity);
-// P-eq app_hertz (and app_flores): k_n = 4/3 E* sqrt(R).
-double hertz_stiffness(double effective_young, double effective_radius);
-// P-eq app_hooke: g_n = sqrt(4 M k_n / (1 + (pi / ln e)^2)); e = 1 gives 0, e -> 0 uses ln(eps)
-// with eps the double machine epsilon (SPEC 2 "Limits", Chrono's clamp).
-double hooke_damping(double effective_mass, double normal_stiffness, double restitution);
+
 
 // Static overlap under a steady compressive load F (damping and cohesion play no part at rest):
 // P-eq app_hooke: k_n d = F  ->  d = F / k_n.
@@ -40,17 +38,6 @@ double hertz_static_overlap(double load, double normal_stiffness);
 // P-eq app_flores: elastic part k_n d^(3/2) as Hertz  ->  d = (F / k_n)^(2/3).
 double flores_static_overlap(double load, double normal_stiffness);
 
-// The pair's contact values that fix a static overlap.
-struct PairStiffness {
-  double effective_young = 0.0;          // E* [Pa]
-  double effective_radius = 0.0;         // R [m]
-  double effective_mass = 0.0;           // M [kg] (Hooke k_n only)
-  double characteristic_velocity = 1.0;  // v_c [m/s] (Hooke k_n only)
-};
-// The normal stiffness k_n of `model` (SPEC 2 table).
-double normal_stiffness(NormalModel model, const PairStiffness& pair);
-// The static overlap of `model` under `load` (one of the three above with that k_n).
-double static_overlap(NormalModel model, double load, const PairStiffness& pair);
 
 // ---- Test 3, normal impact: elastic Hertz collision (e = 1) -------------------------------
 // Energy balance 1/2 M v^2 = 2/5 k_n d_max^(5/2) with k_n = 4/3 E* sqrt(R) (P-eq app_hertz):
@@ -98,22 +85,11 @@ struct RollingPrediction {
 RollingPrediction rolling(double initial_speed, double friction, double rolling_friction,
                           double radius, double mass, double gravity, double inertia);
 
-// ---- Test 7, spinning (SPEC 5, P-eq chrono_spin, chrono_rc) ------------------------------
-// Flat-plate contact radius r_c = sqrt(2 r d - d^2) (SPEC 5).
-double flat_contact_radius(double radius, double overlap);
 // |M_t| = mu_t r_c |F_n| (P-eq chrono_spin, unit direction factor).
 double spinning_torque(double spinning_friction, double contact_radius, double normal_force);
 // Constant torque decelerates the spin to rest at t = I w0 / M_t.
 double spin_stop_time(double inertia, double initial_spin, double torque);
 
-// ---- Test 2, cohesion (SPEC 4, SPEC 7) ----------------------------------------------------
-// P-eq chrono_fc_dmt: F_c = C_2 sqrt(R).
-double dmt_cohesion_force(double dmt_coefficient, double effective_radius);
-// P-eq chrono_fc_perko, chrono_fc_perko_c: F_c = A S^2 / (48 Omega^2) R.
-double perko_cohesion_force(double hamaker, double cleanliness, double separation,
-                            double effective_radius);
-// The constant cohesion force of one material's law at the pair's R (0 for none).
-double cohesion_force(const Cohesion& cohesion, double effective_radius);
 
 enum class Hold { holds, separates, knife_edge };
 // Relative width of the knife edge F_c == m g: inside it, the outcome is reported, not asserted.

@@ -32,7 +32,7 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/harness/case.h"
+#include "demcheck/core/case.h"
 
 namespace demcheck::analytic {
 

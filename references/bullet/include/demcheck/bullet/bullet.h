@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/harness/case.h"
-#include "demcheck/harness/reference.h"
-#include "demcheck/harness/runner.h"
+#include "demcheck/core/case.h"
+#include "demcheck/core/reference.h"
+#include "demcheck/core/run_output.h"
 
 namespace demcheck::bullet {
 
@@ -46,6 +46,9 @@ RunOutput run_case(const Case& c);
 std::vector<RunOutput> run_group(const std::vector<Case>& group, const ReferenceContext& context);
 
 std::string version();
+
+// The case features the adapter expresses (an allow-list; capabilities.h).
+Capabilities capabilities();
 
 ReferenceCode reference_code();
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "demcheck/bullet/bullet.h"
-#include "demcheck/harness/trajectory.h"
+#include "demcheck/core/trajectory.h"
 
 static_assert(std::is_same_v<btScalar, double>, "link the float64 Bullet build (pkg-config bullet-float64)");
 

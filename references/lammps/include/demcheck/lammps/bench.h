@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/harness/case.h"  // Material, NormalModel, Vec3 come via solver/types.h
+#include "demcheck/core/case.h"  // Material, NormalModel, Vec3 come via solver/types.h
 
 namespace demcheck::lammps {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/harness/case.h"
-#include "demcheck/harness/reference.h"
-#include "demcheck/harness/trajectory.h"
+#include "demcheck/core/case.h"
+#include "demcheck/core/reference.h"
+#include "demcheck/core/trajectory.h"
 
 namespace demcheck::lammps {
 
@@ -18,6 +18,9 @@ namespace demcheck::lammps {
 enum class Mapping { workaround, naive };
 
 const char* to_string(Mapping m);
+
+// The case features the adapter expresses (an allow-list; capabilities.h).
+Capabilities capabilities();
 
 // The reference code; name "lammps" for both mappings. The binary is $DEMCHECK_LMP, else "lmp".
 ReferenceCode reference_code(Mapping mapping);

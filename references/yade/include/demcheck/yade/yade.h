@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "demcheck/harness/case.h"
-#include "demcheck/harness/reference.h"
-#include "demcheck/harness/trajectory.h"
+#include "demcheck/core/case.h"
+#include "demcheck/core/reference.h"
+#include "demcheck/core/trajectory.h"
 
 namespace demcheck::yade {
 
@@ -48,6 +48,9 @@ int frame_every(const Case& c);
 
 // Frames a case must have: every frame_every steps from 0 to the last step, plus the last step.
 std::size_t expected_frames(const Case& c);
+
+// The case features the adapter expresses (an allow-list; capabilities.h).
+Capabilities capabilities();
 
 ReferenceCode reference_code();
 

@@ -1,4 +1,4 @@
-#include "demcheck/harness/file_io.h"
+#include "demcheck/core/file_io.h"
 
 #include <filesystem>
 #include <fstream>

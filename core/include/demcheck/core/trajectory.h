@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/solver/types.h"
+#include "demcheck/core/vocabulary.h"
 
 namespace demcheck {
 

@@ -1,4 +1,4 @@
-#include "demcheck/harness/subprocess.h"
+#include "demcheck/core/subprocess.h"
 
 #include <fcntl.h>
 #include <signal.h>

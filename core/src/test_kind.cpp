@@ -1,9 +1,10 @@
 // Names of the test kinds: the words used in scenario files ([test].kind) and in results.json.
 #include <array>
+#include <optional>
+#include <string_view>
 #include <utility>
 
-#include "demcheck/harness/case.h"
-#include "demcheck/harness/scenario.h"
+#include "demcheck/core/case.h"
 
 namespace demcheck {
 

@@ -7,10 +7,10 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include "demcheck/solver/insertion.h"
-#include "demcheck/solver/types.h"
+#include "demcheck/core/vocabulary.h"
 
 namespace demcheck {
 
@@ -19,6 +19,8 @@ namespace demcheck {
 enum class TestKind { stack, cohesion, normal_impact, oblique_impact, sliding, rolling, spinning, settling };
 
 const char* to_string(TestKind k);
+// "stack", "cohesion", ... -> TestKind (the inverse of to_string(TestKind)); nullopt otherwise.
+std::optional<TestKind> parse_test_kind(std::string_view name);
 
 struct BodySpec {
   std::string name;
@@ -74,7 +76,7 @@ struct CloudParams {
   std::string name;                // body name prefix; empty = no cloud
   std::string material;
   double density = 0.0;            // [kg/m^3]: mass = density 4/3 pi r^3
-  solver::CloudSpec spec;          // count, region, radii, seed: what random_cloud places
+  CloudSpec spec;             // count, region, radii, seed: what random_cloud places
   std::size_t first_body = 0;      // index of NAME_0 in Case::bodies
 };
 

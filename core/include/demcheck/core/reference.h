@@ -9,8 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/harness/case.h"
-#include "demcheck/harness/runner.h"
+#include "demcheck/core/capabilities.h"
+#include "demcheck/core/case.h"
+#include "demcheck/core/run_output.h"
 
 namespace demcheck {
 
@@ -27,6 +28,9 @@ struct ReferenceCode {
   std::string variant;              // results.json "variant": "" for the standard mapping, e.g. "naive"
   std::string description;          // one line for the report, e.g. "the rigid-body limit"
   GroupRunner run_group;
+  // What the code can express (an allow-list of case features, capabilities.h). The harness gives a
+  // case that uses any other feature `unavailable`, with the reason, and never hands it to run_group.
+  Capabilities capabilities;
   std::function<std::string()> version;  // the version string of the program or library used
   // "" when the code can run here, else why not (e.g. "lmp not found in PATH"); the registry sets it.
   std::function<std::string()> missing;
