@@ -19,7 +19,6 @@ find_package(Threads REQUIRED)
 find_package(OpenMP REQUIRED)   # Debian's libgomp: the many-body force loop
 find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)   # btScalar = double
 
 # core/: the vocabulary (plain data: vectors, model names, materials) every layer shares.
 add_library(demcheck_vocabulary INTERFACE)
@@ -75,21 +74,27 @@ function(demcheck_reference name)
   endforeach()
   set(DEMCHECK_REFERENCES ${DEMCHECK_REFERENCES} demcheck_${name} PARENT_SCOPE)
 endfunction()
-demcheck_reference(parameterisation)
-demcheck_reference(analytic demcheck_parameterisation)
-demcheck_reference(lammps demcheck_parameterisation)
-demcheck_reference(yade)
-demcheck_reference(bullet demcheck_parameterisation PkgConfig::BULLET)
-demcheck_reference(chrono)
+# Every folder of references/ is a code (or a module the codes share, like parameterisation): its
+# optional reference.cmake finds what it needs and lists its extra link libraries in
+# DEMCHECK_REFERENCE_LINKS. Adding a code needs no line here.
+file(GLOB reference_folders LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/references/*)
+list(SORT reference_folders)
+foreach(folder IN LISTS reference_folders)
+  if(IS_DIRECTORY ${folder}/include OR IS_DIRECTORY ${folder}/src)
+    get_filename_component(reference_name ${folder} NAME)
+    set(DEMCHECK_REFERENCE_LINKS "")
+    include(${folder}/reference.cmake OPTIONAL)
+    demcheck_reference(${reference_name} ${DEMCHECK_REFERENCE_LINKS})
+  endif()
+endforeach()
 
 # harness/: scenario parsing, runners, observables, comparison, divergence table.
 file(GLOB HARNESS_SOURCES CONFIGURE_DEPENDS harness/src/*.cpp)
 list(FILTER HARNESS_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(demcheck_harness STATIC ${HARNESS_SOURCES})
 target_include_directories(demcheck_harness PUBLIC harness/include)
-target_link_libraries(demcheck_harness PUBLIC demcheck_core demcheck_solver demcheck_analytic demcheck_lammps
-  demcheck_yade demcheck_bullet demcheck_chrono tomlplusplus::tomlplusplus Threads::Threads
-  SQLite::SQLite3)
+target_link_libraries(demcheck_harness PUBLIC demcheck_core demcheck_solver ${DEMCHECK_REFERENCES}
+  tomlplusplus::tomlplusplus Threads::Threads SQLite::SQLite3)
 target_compile_definitions(demcheck_harness PUBLIC
   DEMCHECK_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/harness/scenarios"
   DEMCHECK_CHRONO_DATA="${CMAKE_CURRENT_SOURCE_DIR}/references/chrono/data"

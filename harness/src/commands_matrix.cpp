@@ -145,12 +145,17 @@ int run_matrix_command(const MatrixCommandOptions& options, const std::string& k
     for (const std::string& w : warnings_of(codes[0].results)) out.warnings.push_back(s.test + " " + w);
   }
   if (!options.solver_only) {
-    try {
-      const std::vector<Row> recorded = chrono_recorded_rows(out.scenarios, out.matrix, DEMCHECK_CHRONO_DATA);
-      out.rows.insert(out.rows.end(), recorded.begin(), recorded.end());
-    } catch (const std::exception& e) {
-      std::cerr << "chrono-recorded: " << e.what() << "\n";
-      return kExitBadInput;
+    for (const ReferenceCode& code : recorded_codes()) {
+      if (!options.codes.empty() &&
+          std::find(options.codes.begin(), options.codes.end(), code.name) == options.codes.end())
+        continue;
+      try {
+        const std::vector<Row> recorded = recorded_rows(code, out.scenarios, out.matrix);
+        out.rows.insert(out.rows.end(), recorded.begin(), recorded.end());
+      } catch (const std::exception& e) {
+        std::cerr << code.name << ": " << e.what() << "\n";
+        return kExitBadInput;
+      }
     }
   }
   if (kind == "nightly") {
@@ -234,7 +239,7 @@ int run_command(const RunCommandOptions& options) {
     for (const ReferenceCode& c : codes)
       if (c.name == options.code && c.variant.empty()) reference = &c;
     if (reference == nullptr) {
-      std::cerr << "demcheck run: --code " << options.code << ": expected solver, lammps, yade or bullet\n";
+      std::cerr << "demcheck run: --code " << options.code << ": expected solver or one of " << code_names(true) << "\n";
       return kExitBadInput;
     }
   }

@@ -11,10 +11,7 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "demcheck/bullet/bullet.h"
-#include "demcheck/lammps/lammps.h"
-#include "demcheck/core/subprocess.h"
-#include "demcheck/yade/yade.h"
+#include "demcheck/harness/code_registry.h"
 #include "observables_util.h"
 
 namespace demcheck {
@@ -80,32 +77,6 @@ std::vector<RunOutput> run_group_checked(const ReferenceCode& code, const std::v
 }
 
 }  // namespace
-
-namespace {
-
-std::function<std::string()> program_missing(std::function<std::string()> program) {
-  return [program] {
-    const std::string name = program();
-    return find_in_path(name).empty() ? name + " not found in PATH" : std::string();
-  };
-}
-
-}  // namespace
-
-// The registry of reference codes: adding a code is one line here and one folder in references/.
-std::vector<ReferenceCode> reference_codes() {
-  std::vector<ReferenceCode> codes;
-  codes.push_back(lammps::reference_code(lammps::Mapping::workaround));
-  ReferenceCode naive = lammps::reference_code(lammps::Mapping::naive);
-  naive.variant = "naive";
-  codes.push_back(naive);
-  codes.push_back(yade::reference_code());
-  codes.push_back(bullet::reference_code());
-  codes[0].missing = codes[1].missing = program_missing(lammps::lmp_program);
-  codes[2].missing = program_missing(yade::yade_program);
-  codes[3].missing = [] { return std::string(); };  // linked in process
-  return codes;
-}
 
 bool compares_trajectory(const Case& c) {
   switch (c.kind) {

@@ -12,10 +12,30 @@
 
 #include <iostream>
 
+#include "demcheck/harness/code_registry.h"
 #include "demcheck/harness/commands.h"
 #include "demcheck/harness/verify.h"
 
 using namespace demcheck;
+
+namespace {
+
+// The names --codes and --code accept, from the registry of codes.
+std::vector<std::string> code_choices() {
+  std::vector<std::string> names;
+  for (const demcheck::ReferenceCode& code : demcheck::registered_codes())
+    if (names.empty() || names.back() != code.name) names.push_back(code.name);
+  return names;
+}
+
+std::vector<std::string> live_code_choices() {
+  std::vector<std::string> names{"solver"};
+  for (const demcheck::ReferenceCode& code : demcheck::reference_codes())
+    if (names.back() != code.name) names.push_back(code.name);
+  return names;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"demcheck: verify DEM contact models against closed forms (Sunday et al. 2020 two-body tests)"};
@@ -29,7 +49,8 @@ int main(int argc, char** argv) {
   run->add_option("FILE", file, "scenario file (.toml)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", run_out, "output folder")->required();
   RunCommandOptions run_options;
-  run->add_option("--code", run_options.code, "solver (default) or a reference code: lammps, yade, bullet");
+  run->add_option("--code", run_options.code, "solver (default) or a reference code: " + code_names(true))
+      ->check(CLI::IsMember(live_code_choices()));
   run->add_option("--mpi", run_options.mpi_ranks, "with --code lammps: run lmp under mpirun -np N")
       ->check(CLI::PositiveNumber);
   run->add_option("--timeout", run_options.timeout_seconds, "seconds per reference process (default 3600)")
@@ -42,12 +63,15 @@ int main(int argc, char** argv) {
     command->add_option("--scenarios", o.scenario_dir, "folder of scenario files (default: the bundled ones)")
         ->check(CLI::ExistingDirectory);
     command->add_flag("--require-all", o.require_all,
-                      "fail if a reference code (lmp, yade) is not installed, instead of reporting it unavailable");
+                      "fail if a reference code (" + code_names(true) + ") is not installed, instead of reporting it "
+                      "unavailable");
     command->add_flag("--solver-only", o.solver_only, "run the solver and the closed forms only");
     command->add_flag("--many-body-solver", o.many_body_solver,
                       "run the solver through its many-body path (neighbour list, parallel force loop); "
                       "test 5's box stays on the two-body path");
-    command->add_option("--codes", o.codes, "run only these reference codes (lammps, yade, bullet)")->delimiter(',');
+    command->add_option("--codes", o.codes, "run only these reference codes (" + code_names() + ")")
+        ->delimiter(',')
+        ->check(CLI::IsMember(code_choices()));
     command->add_option("--timeout", o.timeout_seconds, "seconds per reference process (default 300)")
         ->check(CLI::PositiveNumber);
   };

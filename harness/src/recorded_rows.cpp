@@ -1,9 +1,8 @@
-// Chrono's recorded runs as the reference column "chrono-recorded" (recorded, never live).
+// A recorded code's runs as its column of the table (recorded, never live).
 #include <fmt/format.h>
 
 #include <limits>
 
-#include "demcheck/chrono/chrono.h"
 #include "demcheck/harness/cross_code.h"
 #include "demcheck/harness/recorded.h"
 #include "demcheck/harness/results_io.h"
@@ -11,8 +10,6 @@
 namespace demcheck {
 
 namespace {
-
-constexpr const char* kChronoCode = "chrono-recorded";
 
 std::string join(const std::vector<std::string>& items, const std::string& separator) {
   std::string out;
@@ -22,25 +19,24 @@ std::string join(const std::vector<std::string>& items, const std::string& separ
 
 }  // namespace
 
-std::vector<Row> chrono_recorded_rows(const std::vector<Scenario>& scenarios,
-                                      const std::vector<std::vector<CodeResults>>& matrix,
-                                      const std::string& data_dir) {
+std::vector<Row> recorded_rows(const ReferenceCode& code, const std::vector<Scenario>& scenarios,
+                               const std::vector<std::vector<CodeResults>>& matrix) {
   std::vector<Row> rows;
-  for (const chrono::RecordedCase& rc : chrono::load_recorded(data_dir, scenarios)) {
+  for (const RecordedCase& rc : code.recorded(scenarios)) {
     Observables recorded;
     recorded.values = rc.values;
     recorded.notes = rc.notes;
-    std::string note = "recorded Chrono run (" + rc.source + "), not live";
+    std::string note = "recorded run (" + rc.source + "), not live";
     if (!rc.parameter_mismatches.empty())
       note += "; parameters differ from ours: " + join(rc.parameter_mismatches, "; ");
     bool matched = false;
-    for (std::size_t si = 0; si < scenarios.size() && !matched; ++si) {
+    for (std::size_t si = 0; si < scenarios.size() && rc.matched && !matched; ++si) {
       const Scenario& s = scenarios[si];
       for (std::size_t k = 0; k < s.cases.size(); ++k) {
         const Case& c = s.cases[k];
         if (c.test != rc.test || c.label != rc.case_label || to_string(c.model) != rc.model) continue;
         const CaseResult& solver = matrix[si][0].results[k];
-        const std::vector<Row> some = compare_recorded(s, c, kChronoCode, rc.variant, recorded,
+        const std::vector<Row> some = compare_recorded(s, c, code.name, rc.variant, recorded,
                                                        solver.run.status == "ok" ? &solver.observables : nullptr,
                                                        note);
         rows.insert(rows.end(), some.begin(), some.end());
@@ -49,13 +45,13 @@ std::vector<Row> chrono_recorded_rows(const std::vector<Scenario>& scenarios,
       }
     }
     if (matched) continue;
-    // No case of ours has these parameters: reported as recorded, nothing to compare with.
+    // No case of ours has these parameters: reported as recorded, nothing to grade or compare with.
     for (const auto& [metric, value] : rc.values) {
       Row row;
       row.test = rc.test;
       row.case_label = rc.case_label;
       row.model = rc.model;
-      row.code = kChronoCode;
+      row.code = code.name;
       row.variant = rc.variant;
       row.metric = metric;
       row.value = value;

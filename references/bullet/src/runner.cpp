@@ -142,6 +142,7 @@ ReferenceCode reference_code() {
       "contact; every normal model gives the same result";
   code.run_group = &run_group;
   code.capabilities = capabilities();
+  code.missing = [] { return std::string(); };  // linked in process
   code.one_group_per_scenario = true;
   code.version = &version;
   // Scheduling hint (measured): ~5 us per case and step (the stack: 5.5 s for 1e6 steps).

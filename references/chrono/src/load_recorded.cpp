@@ -139,6 +139,7 @@ void read_file(const std::string& path, const std::vector<Scenario>& scenarios, 
     } else {
       bool defining = false;
       rc.parameter_mismatches = compare_parameters(run.settings, *c, defining);
+      rc.matched = !defining;
       if (defining)
         rc.parameter_mismatches.insert(rc.parameter_mismatches.begin(),
                                        fmt::format("no matching case of ours: the nearest, {} {} ({}), differs in the "

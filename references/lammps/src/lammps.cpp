@@ -248,11 +248,20 @@ ReferenceCode reference_code(Mapping mapping) {
   };
   code.version = [] { return version(); };
   code.capabilities = capabilities();
+  code.missing = [] {
+    const std::string program = lmp_program();
+    return find_in_path(program).empty() ? program + " not found in PATH" : std::string();
+  };
+  if (mapping == Mapping::naive) code.variant = "naive";
   code.input_key = [mapping](const std::vector<Case>& group) { return input_key(group, mapping); };
   // Scheduling hints (measured): ~0.3 s to start lmp, ~2 us per case and step with text dumps.
   code.start_seconds = 0.3;
   code.case_step_seconds = 2e-6;
   return code;
+}
+
+std::vector<ReferenceCode> reference_codes() {
+  return {reference_code(Mapping::workaround), reference_code(Mapping::naive)};
 }
 
 }  // namespace demcheck::lammps

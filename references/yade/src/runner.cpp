@@ -153,6 +153,10 @@ ReferenceCode reference_code() {
   code.run_group = run_group;
   code.version = version;
   code.capabilities = capabilities();
+  code.missing = [] {
+    const std::string program = yade_program();
+    return find_in_path(program).empty() ? program + " not found in PATH" : std::string();
+  };
   // Scheduling hints (measured): ~1.3 s to start yade, ~11 us per case and step (engines + recorder).
   code.start_seconds = 1.3;
   // One process per scenario: each model's cases become scenes of their own law in one script,

@@ -11,6 +11,7 @@
 
 #include "demcheck/core/capabilities.h"
 #include "demcheck/core/case.h"
+#include "demcheck/core/recorded.h"
 #include "demcheck/core/run_output.h"
 
 namespace demcheck {
@@ -27,12 +28,15 @@ struct ReferenceCode {
   std::string name;                 // results.json "code", e.g. "lammps", "yade", "bullet"
   std::string variant;              // results.json "variant": "" for the standard mapping, e.g. "naive"
   std::string description;          // one line for the report, e.g. "the rigid-body limit"
-  GroupRunner run_group;
+  GroupRunner run_group;             // a live code: runs a group of cases
+  // A recorded code instead (run_group empty): reads its recorded runs, matched to the scenarios'
+  // cases, for the same table.
+  std::function<std::vector<RecordedCase>(const std::vector<Scenario>&)> recorded;
   // What the code can express (an allow-list of case features, capabilities.h). The harness gives a
   // case that uses any other feature `unavailable`, with the reason, and never hands it to run_group.
   Capabilities capabilities;
   std::function<std::string()> version;  // the version string of the program or library used
-  // "" when the code can run here, else why not (e.g. "lmp not found in PATH"); the registry sets it.
+  // "" when the code can run here, else why not (e.g. "lmp not found in PATH").
   std::function<std::string()> missing;
   // One group per scenario instead of one per model: for a code whose input barely depends on the
   // model (Bullet's rigid contact), so that it can run each distinct mapped input once.

@@ -8,6 +8,7 @@
 #include "demcheck/core/case.h"
 #include "demcheck/harness/progress.h"
 #include "demcheck/core/reference.h"
+#include "demcheck/harness/code_registry.h"
 #include "demcheck/core/results.h"
 #include "demcheck/harness/verify.h"
 
@@ -24,8 +25,6 @@ struct CodeResults {
   std::string version;
 };
 
-// The codes of the table, in column order: the solver first, then the reference registry.
-std::vector<ReferenceCode> reference_codes();
 
 // Whether the trajectories of a case are compared between codes (tests 5, 6, 7 and the test 3
 // contact at e = 0.5), and whether they are kept at all: those, plus tests 1 and 2 for the report's

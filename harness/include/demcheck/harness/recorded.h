@@ -1,4 +1,4 @@
-// Recorded reference output (Chrono, which cannot run here) as rows of the divergence table.
+// Recorded reference output (a code that cannot run here, e.g. Chrono) as rows of the divergence table.
 #pragma once
 
 #include <string>
@@ -8,11 +8,11 @@
 
 namespace demcheck {
 
-// Rows with code "chrono-recorded" and the recorded run's variant (backend/mode): each recorded value
-// against the closed form of the matching case and against the solver's value of that case.
-// Parameter mismatches and Chrono's documented defects are in the notes.
-std::vector<Row> chrono_recorded_rows(const std::vector<Scenario>& scenarios,
-                                      const std::vector<std::vector<CodeResults>>& matrix,
-                                      const std::string& data_dir);
+// Rows of a recorded code (ReferenceCode::recorded set), with the recorded run's variant: each run
+// that matches a case of ours is graded against that case's closed form and compared with the
+// solver's value; a run that matches none (or differs in a parameter that defines the scenario) is
+// reported (status info), never graded. Parameter differences are in the notes.
+std::vector<Row> recorded_rows(const ReferenceCode& code, const std::vector<Scenario>& scenarios,
+                               const std::vector<std::vector<CodeResults>>& matrix);
 
 }  // namespace demcheck

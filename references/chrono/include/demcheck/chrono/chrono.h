@@ -11,22 +11,14 @@
 #include <vector>
 
 #include "demcheck/core/case.h"
+#include "demcheck/core/recorded.h"
+#include "demcheck/core/reference.h"
 
 namespace demcheck::chrono {
 
 // results.json "code" of these rows.
 inline constexpr const char* kCodeName = "chrono-recorded";
 
-struct RecordedCase {
-  std::string test;          // our scenario's Case::test, e.g. "normal_impact"
-  std::string case_label;    // our label for that case, e.g. "e=0.500", "phi=65.0", "g=9.9", "box v0=5"
-  std::string model;         // "hooke" | "hertz" | "flores"
-  std::string variant;       // "mc/OneStep", "seq/OneStep", "mc/MultiStep/plate 100 m", ...
-  std::map<std::string, double> values;        // our metric names -> recorded value (NaN: did not stop)
-  std::map<std::string, std::string> notes;    // metric -> explanation (a documented defect, a conversion)
-  std::vector<std::string> parameter_mismatches;  // where the recorded run differs from our Case
-  std::string source;        // "t3_mc.csv:12": the file and line the values came from
-};
 
 // Reads every *.csv in data_dir (in file-name order; rows in file order). `scenarios` are our loaded
 // scenario values: each row is matched to the Case of the same test, sweep value (or the test's single
@@ -34,5 +26,8 @@ struct RecordedCase {
 // Case are returned too, labelled in the scenario's format, with a mismatch saying so.
 // Throws std::runtime_error "FILE:LINE: what" for a malformed file.
 std::vector<RecordedCase> load_recorded(const std::string& data_dir, const std::vector<Scenario>& scenarios);
+
+// The registry's entry: a recorded code (it runs nothing) whose runs load_recorded reads from data_dir.
+ReferenceCode reference_code(const std::string& data_dir);
 
 }  // namespace demcheck::chrono

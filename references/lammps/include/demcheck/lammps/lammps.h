@@ -24,6 +24,8 @@ Capabilities capabilities();
 
 // The reference code; name "lammps" for both mappings. The binary is $DEMCHECK_LMP, else "lmp".
 ReferenceCode reference_code(Mapping mapping);
+// The registry's entries: the workaround mapping ("lammps") and the naive one ("lammps (naive)").
+std::vector<ReferenceCode> reference_codes();
 
 // The program name used: $DEMCHECK_LMP if set and non-empty, else "lmp".
 std::string lmp_program();
