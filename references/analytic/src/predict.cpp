@@ -141,8 +141,10 @@ Expectations predict_oblique_impact(const Case& c) {
 
 Expectations predict_sliding(const Case& c) {
   const BodySpec& box = moving_body(c);
+  // Cohesion changes nothing here: the Coulomb limit acts on the net normal force (physics.md
+  // sec. 3), which on a level plate carries the weight m g whatever the cohesion (the elastic force
+  // grows by F_c to balance it).
   const Pair p = pair_of(c, box, plate_of(c));
-  if (p.cohesion_force != 0.0) return {};
   const double v0 = box.velocity.norm();
   const double g = gravity_of(c);
   return {{"distance", {sliding_distance(v0, p.friction, g), "d = v0^2/(2 mu g) (P-eq two_body_d)"}},

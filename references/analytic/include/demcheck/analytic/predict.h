@@ -25,7 +25,8 @@
 //   lateral_drift_max = 0, spin_max = 0.
 // - cohesion: held (1, 0, or NaN at the knife edge), settled_elastic_force and settled_net_force
 //   when held.
-// Sliding, rolling, spinning and stack assume no cohesion: with a cohesive pair they are absent.
+// Rolling, spinning and stack assume no cohesion: with a cohesive pair they are absent. Sliding holds
+// with cohesion too: the Coulomb limit acts on the net normal force, which carries m g.
 #pragma once
 
 #include <map>
