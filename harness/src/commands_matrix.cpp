@@ -20,6 +20,7 @@
 #include "demcheck/harness/report_data.h"
 #include "demcheck/harness/results_io.h"
 #include "demcheck/harness/scenario.h"
+#include "demcheck/harness/solver_paths.h"
 #include "demcheck/harness/verify.h"
 
 namespace demcheck {
@@ -143,6 +144,10 @@ int run_matrix_command(const MatrixCommandOptions& options, const std::string& k
     const std::vector<PairwiseEntry> entries = pairwise_summary(s, codes);
     out.pairwise.insert(out.pairwise.end(), entries.begin(), entries.end());
     for (const std::string& w : warnings_of(codes[0].results)) out.warnings.push_back(s.test + " " + w);
+  }
+  {
+    const std::vector<Row> paths = solver_path_rows(out.scenarios, out.matrix, options.many_body_solver, options.threads);
+    out.rows.insert(out.rows.end(), paths.begin(), paths.end());
   }
   if (!options.solver_only) {
     for (const ReferenceCode& code : recorded_codes()) {
