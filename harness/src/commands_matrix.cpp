@@ -13,6 +13,7 @@
 #include "demcheck/harness/commands.h"
 #include "demcheck/harness/cross_code.h"
 #include "demcheck/harness/history.h"
+#include "demcheck/harness/mutation_rows.h"
 #include "demcheck/harness/nightly.h"
 #include "demcheck/harness/progress.h"
 #include "demcheck/harness/recorded.h"
@@ -296,6 +297,18 @@ int nightly_command(const MatrixCommandOptions& options, const std::string& db_p
   }
   MatrixRun run;
   if (const int code = run_matrix_command(options, "nightly", run); code != 0) return code;
+  if (!options.mutation_check.empty()) {
+    std::vector<std::string> arguments;
+    if (options.solver_only) arguments.push_back("--solver-only");
+    if (!options.codes.empty()) {
+      std::string list;
+      for (const std::string& c : options.codes) list += (list.empty() ? "" : ",") + c;
+      arguments.insert(arguments.end(), {"--codes", list});
+    }
+    constexpr double kMutationTimeoutSeconds = 12 * 3600.0;  // a night
+    const std::vector<Row> rows = mutation_rows(options.mutation_check, arguments, options.out_dir, kMutationTimeoutSeconds);
+    run.rows.insert(run.rows.end(), rows.begin(), rows.end());
+  }
   write_report_folder(run, options.out_dir, "demcheck nightly");
   long id = 0;
   try {

@@ -91,6 +91,10 @@ int main(int argc, char** argv) {
   nightly->add_option("--db", db_path, "history database (SQLite; created if missing)")->required();
   nightly->add_option("--out", nightly_options.out_dir, "report folder (default reports/nightly)");
   add_matrix_options(nightly, nightly_options);
+  nightly->add_option("--mutation", nightly_options.mutation_check,
+                      "also run this mutation check (tools/mutation-check of a source checkout; hours) and store "
+                      "its score as rows of test \"mutation\"")
+      ->check(CLI::ExistingFile);
 
   CLI::App* history = app.add_subcommand("history", "list the stored runs: id, time, commit, counts by status");
   history->add_option("--db", db_path, "history database")->required()->check(CLI::ExistingFile);

@@ -20,6 +20,7 @@ struct MatrixCommandOptions {
   bool many_body_solver = false;  // the solver through its many-body path (ParticleSystem)
   std::vector<std::string> codes;    // only these reference codes; empty = all
   double timeout_seconds = 300.0;    // per reference process
+  std::string mutation_check;        // nightly: tools/mutation-check to run and store; "" = none
 };
 
 // `demcheck run FILE --out DIR [--code lammps [--mpi N]]`: one scenario through the solver (or one
