@@ -6,7 +6,7 @@ namespace demcheck::bench {
 
 namespace {
 
-constexpr double kDiameter = 1e-3;         // [m] SPEC 8
+constexpr double kDiameter = 1e-3;         // [m] physics.md sec. 8
 constexpr double kDensity = 2500.0;        // [kg/m^3]
 constexpr double kSpacing = 0.999;         // lattice spacing / d
 constexpr double kPi = 3.14159265358979323846;

@@ -30,7 +30,7 @@ namespace {
 // and the kinetic energy within 5% of the run's peak kinetic energy at every row. The peak, not the
 // row's own value: the lattice's kinetic energy decays towards zero, where a relative difference
 // says nothing. What differs is the rolling model: LAMMPS's `rolling sds` is a spring-dashpot with a
-// Coulomb-type limit, ours a constant torque with a no-reversal guard (SPEC 5); with mu_r = 0 the
+// Coulomb-type limit, ours a constant torque with a no-reversal guard (physics.md sec. 5); with mu_r = 0 the
 // two codes agree to 1e-4 (`--rolling-friction 0`), with mu_r = 0.09 to ~2% of the peak.
 constexpr double kContactTolerance = 0.02;
 constexpr double kEnergyTolerance = 0.05;

@@ -13,7 +13,7 @@ namespace {
 
 using obs::kNaN;
 
-// Test 3 (P-eq two_body_cor_b): e' = -(v_j' - v_i') . n0 / ((v_j - v_i) . n0), n0 the initial line of
+// Test 3 (physics.md eq. (68)): e' = -(v_j' - v_i') . n0 / ((v_j - v_i) . n0), n0 the initial line of
 // centres, the "after" state being the last frame: free flight once the bodies have separated (the
 // run lasts past the contact). If they still overlap at the end, e' is the residual separation speed
 // (~0 for e = 0). This needs no recorded contact frame, so a rigid code whose impact lasts less than
@@ -54,7 +54,7 @@ void normal_impact(const Case& c, const Trajectory& t, Observables& o) {
   }
 }
 
-// Test 4: e_t = v_t' . t0 / |v_t0| of the centre (Wu et al. 2003, P-eq two_body_et), e_n likewise
+// Test 4: e_t = v_t' . t0 / |v_t0| of the centre (Wu et al. 2003, physics.md eq. (75)), e_n likewise
 // along the plate normal, omega' = |w'|; slid_throughout = 1 if the Coulomb clip was active at every
 // recorded step of the contact (record_every = 1 makes that every step).
 void oblique_impact(const Case& c, const Trajectory& t, Observables& o) {

@@ -79,13 +79,13 @@ Frame record(const solver::ParticleSystem& system, double launch_time) {
   return f;
 }
 
-// The time-step check (SPEC 6), settling, the launch, then the recorded run: the same for both paths.
+// The time-step check (physics.md sec. 6.3), settling, the launch, then the recorded run: the same for both paths.
 template <class Path>
 void run_steps(Path& system, const Case& c, RunOutput& out) {
   const double contact_time = system.shortest_contact_time();
   if (c.dt > contact_time / kStepsPerContactTime) {
     out.warnings.push_back(fmt::format(
-        "{}: run.dt = {:g} s is larger than t_c/15 = {:g} s of the stiffest contact (SPEC 6)",
+        "{}: run.dt = {:g} s is larger than t_c/15 = {:g} s of the stiffest contact (physics.md sec. 6.3)",
         c.source_file, c.dt, contact_time / kStepsPerContactTime));
   }
   const bool settle = c.settle_time > 0.0;

@@ -163,7 +163,7 @@ __attribute__((flatten)) void ParticleSystem::pair_contacts(long first, long las
       state.impact_speed = lanes::select(was_touching, load<T>(slots_.impact_speed, base, lanes), fresh.impact_speed);
     const ContactForcesOf<T> f = contact_forces(law, g, state, settings_);
 
-    // contacts that do not appear this step lose their history (SPEC 3); the rest of a slot that
+    // contacts that do not appear this step lose their history (physics.md sec. 3.2); the rest of a slot that
     // does not touch is not read
     store(slots_.touching, base, lanes, touching);
     store(slots_.displacement, base, lanes, lanes::select(touching, state.tangential_displacement, lanes::zero<T>()));

@@ -24,7 +24,7 @@ __attribute__((flatten)) void ParticleSystem::contact_slot(long k) {
   const BodyKinematics kj{position_[j], velocity_[j], angular_velocity_[j]};
   const ContactGeometry g = plate_[j] ? sphere_plate(ki, radius_[i], kj, plate_normal_[j])
                                       : sphere_sphere(ki, radius_[i], kj, radius_[j]);
-  if (!(g.overlap > 0.0)) {  // contacts that do not appear this step lose their history (SPEC 3)
+  if (!(g.overlap > 0.0)) {  // contacts that do not appear this step lose their history (physics.md sec. 3.2)
     slots_.touching[k] = 0;
     put(slots_.displacement, k, Vec3::Zero());
     slots_.impact_speed[k] = 0.0;

@@ -120,7 +120,7 @@ void System::compute_forces() {
   for (std::size_t k = 0; k < bodies_.size(); ++k)
     if (gravity_on && moves_freely(bodies_[k])) loads_[k].force += bodies_[k].mass * settings_.gravity;
 
-  // Contacts that do not appear this step lose their history (SPEC 3).
+  // Contacts that do not appear this step lose their history (physics.md sec. 3.2).
   std::map<ContactKey, ContactState> next_states;
   const int n = static_cast<int>(bodies_.size());
   for (int a = 0; a < n; ++a) {

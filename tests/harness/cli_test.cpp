@@ -120,7 +120,7 @@ namespace {
 
 TEST(Cli, TimeStepAboveAFifteenthOfTheContactTimeIsAWarning) {
   // Hertz, M = 0.5, R = 0.25, v_c = 1: t_c = 2.87 (0.25 / (0.25 * 274725^2 * 1))^(1/5) = 19.2 ms,
-  // so t_c / 15 = 1.28 ms; dt = 2 ms must be flagged (SPEC 6), and the run still completes.
+  // so t_c / 15 = 1.28 ms; dt = 2 ms must be flagged (physics.md sec. 6.3), and the run still completes.
   const fs::path dir = fresh_dir("dt_warning");
   std::string text = kImpact;
   text.replace(text.find("dt = 2e-5"), 9, "dt = 2e-3");

@@ -62,7 +62,7 @@ TEST(EndToEnd, FloresFallsBelowTheInputRestitution) {
 TEST(EndToEnd, HertzElasticImpactContactTimeAndOverlap) {
   const Case c = case_of("3_normal_impact.toml", NormalModel::hertz, "e=1.000", kCoarseDt);
   const Observables o = observe(c);
-  // SPEC 7 / issue: within 1% of the Hertz closed forms (2.87 is itself rounded by 6e-4).
+  // physics.md sec. 7.3: within 1% of the Hertz closed forms (2.87 is itself rounded by 6e-4).
   EXPECT_NEAR(o.values.at("contact_time") / expected(c, "contact_time"), 1.0, 1e-2);
   EXPECT_NEAR(o.values.at("max_overlap") / expected(c, "max_overlap"), 1.0, 1e-2);
 }
@@ -70,7 +70,7 @@ TEST(EndToEnd, HertzElasticImpactContactTimeAndOverlap) {
 TEST(EndToEnd, ObliqueImpactInTheSlidingRegime) {
   const Case c = case_of("4_oblique_impact.toml", NormalModel::hertz, "phi=70.0", kCoarseDt);
   const Observables o = observe(c);
-  // SPEC 7 test 4: omega' = 3 rad/s and e_t = 1 - 0.6/tan(70 deg) within 1e-3 relative.
+  // physics.md sec. 7.4: omega' = 3 rad/s and e_t = 1 - 0.6/tan(70 deg) within 1e-3 relative.
   EXPECT_NEAR(o.values.at("omega_out"), 3.0, 3e-3);
   EXPECT_NEAR(o.values.at("e_t"), 1.0 - 0.6 / std::tan(70.0 * M_PI / 180.0), 1e-3);
   EXPECT_EQ(o.values.at("slid_throughout"), 1.0);
@@ -86,7 +86,7 @@ TEST(EndToEnd, ObliqueImpactBelowTheThresholdSticks) {
 
 TEST(EndToEnd, SlidingBox) {
   const Case c = case_of("5_sliding.toml", NormalModel::hertz, "box v0=5", kCoarseDt);
-  // SPEC 7 test 5: |d - 2.5484| < 1e-3 m.
+  // physics.md sec. 7.5: |d - 2.5484| < 1e-3 m.
   EXPECT_NEAR(observe(c).values.at("distance"), 2.54842, 1e-3);
 }
 
@@ -121,7 +121,7 @@ TEST(EndToEnd, CohesionHoldsAndLetsGo) {
   const Case hold = case_of("2_cohesion.toml", NormalModel::hertz, "g=8.0", kCoarseDt);
   const Observables o = observe(hold);
   EXPECT_EQ(o.values.at("held"), 1.0);
-  EXPECT_NEAR(o.values.at("settled_elastic_force"), 2.0, 1e-3);  // SPEC 7 test 2
+  EXPECT_NEAR(o.values.at("settled_elastic_force"), 2.0, 1e-3);  // physics.md sec. 7.2
   EXPECT_NEAR(o.values.at("settled_net_force"), -8.0, 1e-3);
   const Case pull = case_of("2_cohesion.toml", NormalModel::hertz, "g=12.0", kCoarseDt);
   EXPECT_EQ(observe(pull).values.at("held"), 0.0);

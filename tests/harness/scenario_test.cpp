@@ -222,7 +222,7 @@ TEST(ScenarioFull, TolerancesAndNotes) {
   EXPECT_EQ(s.tolerances[0].kind, "rel");
   EXPECT_EQ(s.tolerances[0].value, 1e-3);
   EXPECT_TRUE(s.tolerances[0].models.empty());
-  EXPECT_EQ(s.tolerances[0].why, "SPEC section 7, test 4");
+  EXPECT_EQ(s.tolerances[0].why, "physics.md sec. 7.4");
   EXPECT_EQ(s.tolerances[1].metric, "e_t");
   EXPECT_EQ(s.tolerances[1].kind, "abs");
   EXPECT_EQ(s.tolerances[1].value, 2e-3);

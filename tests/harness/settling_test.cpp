@@ -95,7 +95,7 @@ TEST(SettlingObservables, HandBuiltFrames) {
   EXPECT_EQ(out.notes.at("container_load_ratio"), "never settled: no hold window");
 }
 
-// 30 glass beads (SPEC 8 material) poured into a 3 x 3 mm box.
+// 30 glass beads (physics.md sec. 8 material) poured into a 3 x 3 mm box.
 constexpr std::string_view kSmallBed = R"([test]
 name = "settling"
 

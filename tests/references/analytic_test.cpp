@@ -1,5 +1,5 @@
 // The closed forms of references/analytic against values computed by hand (arithmetic in the
-// comments) and against the numbers SPEC section 7 and the paper print.
+// comments) and against the numbers physics.md sec. 7 and the paper print.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,14 +20,14 @@ void expect_rel(double actual, double expected, double rel) {
   EXPECT_NEAR(actual, expected, rel * std::abs(expected)) << "expected " << expected;
 }
 
-// A number SPEC or the paper prints rounded: the closed form must round to it, i.e. lie within half
+// A number physics.md or the paper prints rounded: the closed form must round to it, i.e. lie within half
 // a unit of its last printed digit (`unit`). A flat 1e-4 relative would reject correct values:
 // 0.185340 prints as 0.1853, 2.1e-4 relative away.
 void expect_printed(double actual, double printed, double unit) {
   EXPECT_NEAR(actual, printed, 0.5 * unit) << "printed " << printed;
 }
 
-// The paper's common material (Table tab:two_body_params): E = 0.5 MPa, nu = 0.3.
+// The paper's common material (Sunday et al. 2020, table 1): E = 0.5 MPa, nu = 0.3.
 constexpr double young = 0.5e6, poisson = 0.3;
 // E* = 0.5e6 / (2 (1 - 0.09)) = 0.5e6 / 1.82 = 274725.2747...
 constexpr double same_material_young = 274725.2747252747;
@@ -45,7 +45,7 @@ TEST(EffectiveValues, YoungAndShear) {
   expect_rel(effective_young(young, poisson, young, poisson), same_material_young, 1e-12);
   // Different materials: 1/E* = 0.91/1e6 + 0.75/2e6 = 9.1e-7 + 3.75e-7 = 1.285e-6 -> 778210.116...
   expect_rel(effective_young(1e6, 0.3, 2e6, 0.5), 778210.1167315175, 1e-12);
-  // Corrected G* (SPEC 1): 1/G* = 2 * 2 (2 - 0.3)(1 + 0.3) / 0.5e6 = 2 * 2 * 2.21 / 0.5e6
+  // Corrected G* (physics.md eq. (10)): 1/G* = 2 * 2 (2 - 0.3)(1 + 0.3) / 0.5e6 = 2 * 2 * 2.21 / 0.5e6
   //   = 8.84 / 0.5e6 = 1.768e-5 -> G* = 56561.0859...
   expect_rel(effective_shear(young, poisson, young, poisson), 56561.08597285068, 1e-12);
   // The printed typo 2(2+nu)(1-nu) would give 1/G* = 4 * 2.3 * 0.7 / 0.5e6 = 1.288e-5 -> 77640,
@@ -93,10 +93,10 @@ TEST(HertzImpact, MaxOverlapAndContactTime) {
 }
 
 TEST(ObliqueImpact, ThresholdSpinAndTangentialRestitution) {
-  // atan(3.5 * 0.3 * 2) = atan(2.1) = 64.5367 deg (SPEC: 64.54)
+  // atan(3.5 * 0.3 * 2) = atan(2.1) = 64.5367 deg (physics.md: 64.54)
   expect_printed(threshold_angle(0.3, 1.0) / deg, 64.54, 0.01);
   expect_rel(threshold_angle(0.3, 1.0) / deg, 64.5366549381, hand_rel);
-  // 2.5 * 0.3 * 2 * 1 / 0.5 = 3 rad/s (SPEC)
+  // 2.5 * 0.3 * 2 * 1 / 0.5 = 3 rad/s (physics.md)
   expect_rel(spin_after(0.3, 1.0, 1.0, 0.5), 3.0, 1e-15);
   expect_rel(spin_after(0.3, 1.0, -1.0, 0.5), 3.0, 1e-15);  // magnitude
   // e_t(70 deg) = 1 - 0.6 / tan(70 deg) = 1 - 0.6 / 2.7474774 = 0.78161786
@@ -107,7 +107,7 @@ TEST(ObliqueImpact, ThresholdSpinAndTangentialRestitution) {
 }
 
 TEST(Sliding, DistanceAndStopTime) {
-  // 25 / (2 * 0.5 * 9.81) = 25 / 9.81 = 2.548420 m (SPEC: 2.5484)
+  // 25 / (2 * 0.5 * 9.81) = 25 / 9.81 = 2.548420 m (physics.md: 2.5484)
   expect_printed(sliding_distance(5.0, 0.5, 9.81), 2.5484, 1e-4);
   expect_rel(sliding_distance(5.0, 0.5, 9.81), 2.5484199796, hand_rel);
   // 5 / (0.5 * 9.81) = 1.019368 s
@@ -127,7 +127,7 @@ TEST(Rolling, SpecNumbers) {
   expect_printed(r.slip_end_speed, 0.4545, 1e-4);
   expect_rel(r.slip_end_speed, 5.0 / 11.0, 1e-12);
   // a = 0.981 / (0.5 * (1 + 0.1 / 0.25)) = 0.981 / 0.7 = 1.4014286; t = 0.1853396 + 0.4545455 /
-  //   1.4014286 = 0.1853396 + 0.3243443 = 0.5096840 s (SPEC: 0.5097)
+  //   1.4014286 = 0.1853396 + 0.3243443 = 0.5096840 s (physics.md: 0.5097)
   expect_printed(r.stop_time, 0.5097, 1e-4);
   expect_rel(r.stop_time, 0.50968399592, hand_rel);
   // x = 0.1853396 - 0.5 * 2.943 * 0.1853396^2 + 0.4545455^2 / (2 * 1.4014286)
@@ -145,7 +145,7 @@ TEST(Rolling, TorqueTooLargeToSpinUp) {
 
 TEST(Spinning, HertzContactRadiusAndStopTime) {
   // r_c = sqrt(2 * 0.5 * 1.1277974e-3 - (1.1277974e-3)^2) = sqrt(1.1277974e-3 - 1.27193e-6)
-  //   = sqrt(1.1265255e-3) = 0.0335638 m (SPEC 5)
+  //   = sqrt(1.1265255e-3) = 0.0335638 m (physics.md sec. 5)
   const double r_c = flat_contact_radius(0.5, 1.127797432e-3);
   expect_printed(r_c, 0.03356, 1e-5);
   expect_rel(r_c, 0.033563752849, hand_rel);
@@ -174,7 +174,7 @@ TEST(Cohesion, ForcesAndHold) {
   constant.constant_force = 10.0;
   EXPECT_EQ(cohesion_force(constant, 0.25), 10.0);
   EXPECT_EQ(cohesion_force(Cohesion{}, 0.25), 0.0);
-  // SPEC 7 test 2: F_c = 10 N, m = 1 kg
+  // physics.md sec. 7.2: F_c = 10 N, m = 1 kg
   EXPECT_EQ(cohesion_holds(10.0, 1.0, 8.0), Hold::holds);
   EXPECT_EQ(cohesion_holds(10.0, 1.0, 10.0), Hold::knife_edge);
   EXPECT_EQ(cohesion_holds(10.0, 1.0, 10.1), Hold::separates);

@@ -1,5 +1,5 @@
 // The Bullet reference (references/bullet): its configuration, and the rigid-body closed forms of
-// SPEC 7 that an impulse-based rigid solver must reproduce. Scenario cases are shortened (settling,
+// physics.md sec. 7 that an impulse-based rigid solver must reproduce. Scenario cases are shortened (settling,
 // duration) so that the whole file runs in a few seconds.
 #include <gtest/gtest.h>
 
@@ -74,7 +74,7 @@ TEST(BulletConfiguration, PairCoefficientsAreTheMinimumNotBulletsProduct) {
   plate_material.restitution = 0.6;
   c.materials["wall"] = plate_material;
   c.bodies[1].material = "wall";
-  // SPEC 1: min(0.3, 0.8) = 0.3; min(1.0, 0.6) = 0.6.
+  // physics.md sec. 1: min(0.3, 0.8) = 0.3; min(1.0, 0.6) = 0.6.
   const PairCoefficients p = pair_coefficients(c, 0, 1);
   EXPECT_EQ(p.friction, 0.3);
   EXPECT_EQ(p.restitution, 0.6);
@@ -128,7 +128,7 @@ TEST(BulletReference, DefaultThresholdsBreakThePlaneRebound) {
   c.bodies[0].velocity = Vec3(0, 0, -1.0);
   const double rebound = observe(c).values.at("e_n");
   EXPECT_NEAR(rebound, 0.5, 1e-12);  // rigid impulse: round-off only
-  // Each of Bullet's defaults breaks the rebound (SPEC 10; measured here, with the other setting
+  // Each of Bullet's defaults breaks the rebound (physics.md sec. 10; measured here, with the other setting
   // kept ours): the split-impulse threshold -0.04 m mixes Baumgarte position correction into every
   // contact shallower than 4 cm (0.7 m/s instead of 0.5); the default processing threshold solves
   // points before they touch.
@@ -186,12 +186,12 @@ TEST(BulletReference, RollingStopTime) {
   c.settle_time = 0.05;
   c.duration = 0.6;
   const Observables o = observe(c);
-  // Closed form 0.5097 s (SPEC 7). The stop is detected at 1e-3 m/s, 0.7 ms early at the rolling
+  // Closed form 0.5097 s (physics.md sec. 7.6). The stop is detected at 1e-3 m/s, 0.7 ms early at the rolling
   // deceleration M_r/(r (m + I/r^2)) = 1.40 m/s^2; Bullet clamps the rolling impulse at exactly
   // mu_r r |lambda_n| on the one active tangent axis (rolling along x), and its resting contact
   // misses about one step in twenty and doubles the next, which averages out. 2 ms bounds both.
   EXPECT_NEAR(o.values.at("stop_time"), 0.5097, 2e-3);
-  // Slip ends when v = w r: 0.1853 s (SPEC 7); the kinematic test sees it within one frame (1e-4 s).
+  // Slip ends when v = w r: 0.1853 s (physics.md sec. 7.6); the kinematic test sees it within one frame (1e-4 s).
   EXPECT_NEAR(o.values.at("pure_rolling_time"), 0.1853, 2e-4);
 }
 

@@ -76,7 +76,7 @@ TEST(ChronoRecorded, NormalImpactValuesAndLabels) {
 }
 
 TEST(ChronoRecorded, MulticoreHookeAndHertzHonourRestitution) {
-  // SPEC 7 test 3's pass criterion, |e' - e| < 1e-3, applied to the recorded multicore runs (printed
+  // physics.md sec. 7.3's pass criterion, |e' - e| < 1e-3, applied to the recorded multicore runs (printed
   // to 6 decimals, so the check is far coarser than the print). The largest recorded errors are
   // Hertz's 1.24e-4 at e = 0.1 and Hooke's 1.85e-4 at e = 0.25.
   for (const RecordedCase& rc : recorded()) {

@@ -88,7 +88,7 @@ TEST(LammpsTsuji, CoefficientMakesThePolynomialHonourE) {
   // The bisection solves the polynomial to round-off.
   for (double e : {0.0, 0.01, 0.1, 0.3, 0.5, 0.9, 0.99, 1.0})
     EXPECT_NEAR(detail::tsuji_polynomial(detail::tsuji_coefficient(e)), detail::hertz_alpha(e), 1e-12) << e;
-  // Small e needs a negative argument (SPEC 10); e = 1 needs one above 1 (the fit leaves 3e-4 at 1).
+  // Small e needs a negative argument (physics.md sec. 10); e = 1 needs one above 1 (the fit leaves 3e-4 at 1).
   EXPECT_LT(detail::tsuji_coefficient(0.01), 0.0);
   EXPECT_GT(detail::tsuji_coefficient(1.0), 1.0);
   // The polynomial decreases monotonically over the bisection bracket [-0.5, 1.1].

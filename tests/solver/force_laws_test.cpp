@@ -47,7 +47,7 @@ TEST(Mixing, DifferentMaterials) {
   EXPECT_NEAR(effective_young(a, b), 1.0 / 2.7575e-6, 1e-6);
   // 1/G* = 2 (1.75)(1.25)/1e6 + 2 (1.7)(1.3)/0.5e6 = 4.375e-6 + 8.84e-6 = 13.215e-6
   EXPECT_NEAR(effective_shear(a, b), 1.0 / 13.215e-6, 1e-6);
-  // Coefficients mix by the minimum (SPEC 1).
+  // Coefficients mix by the minimum (physics.md sec. 1).
   a.restitution = 0.9;
   a.friction = 0.1;
   b.rolling_friction = 0.2;
@@ -96,7 +96,7 @@ TEST(NormalForce, FloresHysteresisDamping) {
 }
 
 TEST(NormalForce, RestitutionLimits) {
-  // e = 1: no damping at all; e = 0: finite, near-critical damping (ln eps, SPEC 2).
+  // e = 1: no damping at all; e = 0: finite, near-critical damping (ln eps, physics.md sec. 2.5).
   EXPECT_EQ(hooke_normal(kYoungEff, 0.25, 0.5, 1.0, 1.0).damping, 0.0);
   EXPECT_EQ(hertz_normal(kYoungEff, 0.25, 0.5, 1.0).damping, 0.0);
   const NormalParameters zero = hooke_normal(kYoungEff, 0.25, 0.5, 0.0, 1.0);

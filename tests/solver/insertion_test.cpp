@@ -19,7 +19,7 @@ CloudSpec beads(long count, std::uint64_t seed) {
   s.lo = demcheck::Vec3(0, 0, 0);
   s.hi = demcheck::Vec3(5e-3, 5e-3, 4e-3);
   s.mean_radius = 0.5e-3;
-  s.radius_std = 0.1e-3;     // SPEC 8: d = 1 mm +- 0.2
+  s.radius_std = 0.1e-3;     // physics.md sec. 8: d = 1 mm +- 0.2
   s.radius_cutoff = 0.2e-3;
   s.seed = seed;
   return s;

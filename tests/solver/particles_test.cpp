@@ -131,7 +131,7 @@ TEST(ParticleSystem, HistorySurvivesRebuilds) {
   EXPECT_GT(many.rebuilds(), 100);
 }
 
-// The dt check (SPEC 6) sees the same stiffest contact on both paths, here with spheres of two sizes
+// The dt check (physics.md sec. 6.3) sees the same stiffest contact on both paths, here with spheres of two sizes
 // and a floor: System over every body pair, ParticleSystem over pairs of body classes.
 TEST(ParticleSystem, ShortestContactTimeIsSystems) {
   std::vector<Body> bodies{plate(Vec3::Zero(), Vec3::UnitZ(), glass())};

@@ -12,22 +12,22 @@ constexpr double pi = std::numbers::pi;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 // 2.87: Hertz contact-time coefficient (integral of the elastic Hertz collision).
 constexpr double hertz_contact_time_coefficient = 2.87;
-// e below this uses ln(eps) (SPEC 2 "Limits"): the double machine epsilon, as Chrono does.
+// e below this uses ln(eps) (physics.md sec. 2.5): the double machine epsilon, as Chrono does.
 constexpr double restitution_floor = std::numeric_limits<double>::epsilon();
 
 }  // namespace
 
-// P-eq app_hooke at rest: k_n d = F
+// physics.md eq. (63), Hooke at rest: k_n d = F
 double hooke_static_overlap(double load, double normal_stiffness) {
   return load / normal_stiffness;
 }
 
-// P-eq app_hertz at rest: k_n d^(3/2) = F
+// physics.md eq. (64), Hertz at rest: k_n d^(3/2) = F
 double hertz_static_overlap(double load, double normal_stiffness) {
   return std::pow(load / normal_stiffness, 2.0 / 3.0);
 }
 
-// P-eq app_flores at rest: k_n d^(3/2) = F (the hysteresis term vanishes with v_n)
+// physics.md eq. (64), Flores at rest: k_n d^(3/2) = F (the hysteresis term vanishes with v_n)
 double flores_static_overlap(double load, double normal_stiffness) {
   return std::pow(load / normal_stiffness, 2.0 / 3.0);
 }
@@ -47,23 +47,23 @@ double hertz_contact_time(double effective_mass, double effective_radius, double
   return hertz_contact_time_coefficient * std::pow(base, 0.2);
 }
 
-// P-eq two_body_phi: phi_th = atan(7/2 mu (1 + e))
+// physics.md eq. (73): phi_th = atan(7/2 mu (1 + e))
 double threshold_angle(double friction, double restitution) {
   return std::atan(3.5 * friction * (1.0 + restitution));
 }
 
-// P-eq two_body_w: |w'| = 5/2 mu (1 + e) v_n / r
+// physics.md eq. (74): |w'| = 5/2 mu (1 + e) v_n / r
 double spin_after(double friction, double restitution, double normal_speed, double radius) {
   return 2.5 * friction * (1.0 + restitution) * std::abs(normal_speed) / radius;
 }
 
-// P-eq two_body_et: e_t = 1 - mu (1 + e) / tan(phi), phi >= phi_th only (see header)
+// physics.md eq. (75): e_t = 1 - mu (1 + e) / tan(phi), phi >= phi_th only (see header)
 double tangential_restitution(double friction, double restitution, double impact_angle) {
   if (impact_angle < threshold_angle(friction, restitution)) return nan;
   return 1.0 - friction * (1.0 + restitution) / std::tan(impact_angle);
 }
 
-// P-eq two_body_d: d = v0^2 / (2 mu g)
+// physics.md eq. (77): d = v0^2 / (2 mu g)
 double sliding_distance(double initial_speed, double friction, double gravity) {
   return initial_speed * initial_speed / (2.0 * friction * gravity);
 }
@@ -76,7 +76,7 @@ double sliding_stop_time(double initial_speed, double friction, double gravity) 
 // Solid sphere: I = 2/5 m r^2
 double solid_sphere_inertia(double mass, double radius) { return 0.4 * mass * radius * radius; }
 
-// SPEC 7 closed forms for tests 6 and 7; M_r = mu_r r F_n with F_n = m g (SPEC 5).
+// physics.md sec. 7.6-7.7 closed forms; M_r = mu_r r F_n with F_n = m g (physics.md sec. 5).
 RollingPrediction rolling(double initial_speed, double friction, double rolling_friction,
                           double radius, double mass, double gravity, double inertia) {
   RollingPrediction out;
@@ -86,7 +86,7 @@ RollingPrediction rolling(double initial_speed, double friction, double rolling_
   const double deceleration = friction * gravity;
   const double spin_up = (friction * normal_force * radius - out.rolling_torque) / inertia;
   if (spin_up <= 0.0) {
-    // The rolling torque holds the spin at zero; the sphere slides to rest (P-eq two_body_d).
+    // The rolling torque holds the spin at zero; the sphere slides to rest (physics.md eqs. (77)-(78)).
     out.slip_end_time = sliding_stop_time(initial_speed, friction, gravity);
     out.slip_end_speed = 0.0;
     out.stop_time = out.slip_end_time;
@@ -113,7 +113,7 @@ RollingPrediction rolling(double initial_speed, double friction, double rolling_
   return out;
 }
 
-// P-eq chrono_spin: |M_t| = mu_t r_c |F_n|
+// physics.md eq. (52): |M_t| = mu_t r_c |F_n|
 double spinning_torque(double spinning_friction, double contact_radius, double normal_force) {
   return spinning_friction * contact_radius * std::abs(normal_force);
 }
@@ -123,7 +123,7 @@ double spin_stop_time(double inertia, double initial_spin, double torque) {
   return inertia * std::abs(initial_spin) / torque;
 }
 
-// SPEC 7 test 2: holds iff F_c > m g; F_c == m g is reported, not asserted.
+// physics.md sec. 7.2: holds iff F_c > m g; F_c == m g is reported, not asserted.
 Hold cohesion_holds(double cohesion_force, double mass, double gravity) {
   const double weight = mass * gravity;
   const double scale = std::max(std::abs(cohesion_force), std::abs(weight));
@@ -141,12 +141,12 @@ double settled_elastic_force(double cohesion_force, double mass, double gravity)
 // F_elastic - F_c = -m g
 double settled_net_force(double mass, double gravity) { return -mass * gravity; }
 
-// P-eq pile_damping: xi = g_n / sqrt(4 M k_n)
+// physics.md eq. (59): xi = g_n / sqrt(4 M k_n)
 double hooke_damping_ratio(double normal_damping, double effective_mass, double normal_stiffness) {
   return normal_damping / std::sqrt(4.0 * effective_mass * normal_stiffness);
 }
 
-// P-eq pile_tc: t_c = pi sqrt(M / (k_n (1 - xi^2)))
+// physics.md eq. (58): t_c = pi sqrt(M / (k_n (1 - xi^2)))
 double hooke_contact_time(double effective_mass, double normal_stiffness, double normal_damping) {
   const double xi = hooke_damping_ratio(normal_damping, effective_mass, normal_stiffness);
   const double undamped_fraction = 1.0 - xi * xi;

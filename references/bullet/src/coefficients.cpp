@@ -31,7 +31,7 @@ double static_overlap_on_plate(const Case& c, int body, int plate) {
   const Material& ms = c.materials.at(sphere.material);
   const Material& mp = c.materials.at(c.bodies[static_cast<std::size_t>(plate)].material);
   const double young = parameterisation::effective_young(ms.young, ms.poisson, mp.young, mp.poisson);
-  const double radius = sphere.radius;  // R = r_i against a plate (SPEC 1)
+  const double radius = sphere.radius;  // R = r_i against a plate (physics.md sec. 1)
   const double mass = sphere.mass;      // M = m_i against a plate
   const double load = mass * c.gravity.norm();
   // Hooke d = F / k_n; Hertz and Flores share k_n = 4/3 E* sqrt(R), static F = k_n d^(3/2).
@@ -44,17 +44,17 @@ PairCoefficients pair_coefficients(const Case& c, int a, int b) {
   const Material& ma = c.materials.at(body_a.material);
   const Material& mb = c.materials.at(body_b.material);
   PairCoefficients p;
-  // SPEC 1: a pair's friction, restitution (and rolling, spinning coefficients) are the minimum of
+  // physics.md sec. 1: a pair's friction, restitution (and rolling, spinning coefficients) are the minimum of
   // the two materials' values (Chrono's rule).
   const parameterisation::MixedCoefficients mixed = parameterisation::mixed_coefficients(ma, mb);
   p.restitution = mixed.restitution;
   p.friction = mixed.friction;
-  // SPEC 5: |M_r| = mu_r r_i |F_n|; Bullet applies one torque to both bodies, so the lever is the
+  // physics.md eq. (49): |M_r| = mu_r r_i |F_n|; Bullet applies one torque to both bodies, so the lever is the
   // smaller radius (r_i for a plate contact and for equal spheres).
   const double rolling = mixed.rolling_friction;
   const double lever = std::min(lever_radius(body_a), lever_radius(body_b));
   p.rolling_length = rolling > 0.0 ? rolling * lever : 0.0;
-  // SPEC 5: |M_t| = mu_t r_c |F_n|. A rigid contact has no contact radius; against a plate, r_c is
+  // physics.md eq. (52): |M_t| = mu_t r_c |F_n|. A rigid contact has no contact radius; against a plate, r_c is
   // taken at the normal model's static overlap (the one the closed form of test 7 uses), so
   // Bullet's torque matches mu_t r_c m g. Other pairs are refused (unavailable_reason).
   const double spinning = mixed.spinning_friction;

@@ -9,7 +9,7 @@ namespace demcheck::bullet {
 
 namespace {
 
-// SPEC 10, measured: Bullet's defaults must be changed for impacts to honour e.
+// docs/references/bullet.md, measured: Bullet's defaults must be changed for impacts to honour e.
 // - Split impulse: below this penetration the positional correction is solved apart from the
 //   velocities. The default -0.04 m mixes the Baumgarte correction into every contact shallower
 //   than 4 cm (all of ours), which swallows the rebound against planes (e' = 0).
@@ -19,7 +19,7 @@ constexpr double kRestitutionVelocityThreshold = 0.0;  // [m/s]
 // - Contact points closer than this are solved; the default (BT_LARGE_FLOAT) solves speculative
 //   points before they touch, which adds ~0.2 to e' of sphere pairs. 0: only touching points.
 constexpr double kContactProcessingThreshold = 0.0;  // [m]
-// SPEC 7 (sliding flag): the Coulomb limit counts as active within this relative margin.
+// physics.md sec. 7 (sliding flag): the Coulomb limit counts as active within this relative margin.
 constexpr double kSlidingMargin = 1e-6;
 // The sphere's inertia I = 2/5 m r^2 (solid sphere).
 constexpr double kSolidSphereInertia = 0.4;
@@ -30,7 +30,7 @@ const CoefficientTable* table_of(const btCollisionObject* a, const btCollisionOb
 }
 
 // Bullet combines per-body values (restitution and friction as products, rolling friction as
-// r_a mu_b + r_b mu_a); our pairs mix by the minimum (SPEC 1). These callbacks give every pair of
+// r_a mu_b + r_b mu_a); our pairs mix by the minimum (physics.md sec. 1). These callbacks give every pair of
 // one world its own value from the world's table and leave foreign objects to Bullet's rules.
 btScalar combined_restitution(const btCollisionObject* a, const btCollisionObject* b) {
   const CoefficientTable* t = table_of(a, b);

@@ -90,7 +90,7 @@ void sliding(const CsvTable& t, const CsvRow& row, const RecordedRun& run, Recor
   if (run.settings.shape == "box" && !run.settings.onestep)
     for (const char* metric : {"distance", "stop_time"})
       note(m, metric, "MultiStep: the box's four corner contacts appear to share one tangential history slot, "
-                      "so the box overshoots 2.548 m or never stops (SPEC 9)");
+                      "so the box overshoots 2.548 m or never stops (physics.md sec. 9)");
   if (run.settings.shape == "sphere_norot")
     note(m, "distance", "a sphere with its rotation locked, not our box: one contact point, no corner history");
 }

@@ -19,7 +19,7 @@ bool same(double recorded, double ours) {
   return std::abs(recorded - ours) <= kSameRelative * std::max(1.0, std::max(std::abs(recorded), std::abs(ours)));
 }
 
-// A pair of bodies uses the smaller of the two materials' values (SPEC 1, Chrono's rule).
+// A pair of bodies uses the smaller of the two materials' values (physics.md sec. 1, Chrono's rule).
 double pair_value(const Case& c, double Material::*field) {
   double value = INFINITY;
   for (const BodySpec& b : c.bodies) value = std::min(value, c.materials.at(b.material).*field);

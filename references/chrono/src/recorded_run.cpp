@@ -1,5 +1,5 @@
 // Reading one recorded row's identity and parameters. The values that the CSV does not record come
-// from data/README.md ("set up each test as SPEC section 7 describes") and SPEC 7's table; each is
+// from data/README.md ("set up each test as physics.md sec. 7 describes") and physics.md sec. 7's parameters; each is
 // named with its source below.
 #include <filesystem>
 
@@ -11,7 +11,7 @@ namespace demcheck::chrono {
 
 namespace {
 
-// SPEC 7 table (the README's driver follows it): parameters the CSV files do not repeat.
+// physics.md sec. 7 parameters (the README's driver follows it): parameters the CSV files do not repeat.
 constexpr double kStandardGravity = 9.81;        // tests 5-7 [m/s^2]
 constexpr double kObliqueFriction = 0.3;         // test 4 (README: mu = 0.3)
 constexpr double kObliqueNormalSpeed = 1.0;      // test 4 (README: v_n = 1 m/s)

@@ -1,6 +1,6 @@
 // What one recorded CSV row says about its run, before it is matched to one of our cases: which test,
 // which Chrono system and tangential mode, which model, and the run's parameters (from the row where
-// it records them, else from data/README.md, which says the driver set each test up as SPEC 7 does).
+// it records them, else from data/README.md, which says the driver set each test up as physics.md sec. 7 does).
 #pragma once
 
 #include <cmath>
@@ -55,7 +55,7 @@ struct RecordedRun {
 // Parses the identifying cells and the parameters of one row (errors name file and line).
 RecordedRun read_run(const CsvTable& table, const CsvRow& row, TestKind kind);
 
-// "t3" -> normal_impact, ... (SPEC 7 numbering); nullopt for anything else.
+// "t3" -> normal_impact, ... (physics.md sec. 7 numbering); nullopt for anything else.
 std::optional<TestKind> test_of_id(const std::string& id);
 
 // Where the recorded run differs from our case, one line each ("e: recorded 0.9, our case 1").

@@ -112,7 +112,7 @@ std::string contact_coefficients(const Case& c, const BodySpec& i, const BodySpe
   std::string text;
   if (c.model == NormalModel::hooke) {
     // F = kn delta - g_n v_n exactly (damping velocity), tangential spring k_t = k_n, dashpot
-    // xgammat * g_n with xgammat = 1 (SPEC 3: g_t = g_n).
+    // xgammat * g_n with xgammat = 1 (physics.md eq. (28): g_t = g_n).
     const double kn = param::hooke_stiffness(e.young, e.radius, e.mass, c.characteristic_velocity);
     const double damping = param::hooke_damping(e.mass, kn, e.mixed.restitution);
     text = fmt::format("hooke {} {} damping velocity tangential linear_history {} 1.0 {}", g17(kn), g17(damping),

@@ -3,10 +3,10 @@
 //
 // | ours                         | LAMMPS (workaround)                              | naive                         |
 // |------------------------------|--------------------------------------------------|-------------------------------|
-// | hooke k_n, g_n (SPEC 2)      | hooke k_n g_n damping velocity                   | same (no trap)                |
+// | hooke k_n, g_n (physics.md eqs. (14)-(15))      | hooke k_n g_n damping velocity                   | same (no trap)                |
 // | hooke k_t = k_n, g_t = g_n   | tangential linear_history k_n 1.0 mu             | same                          |
 // | hertz k_n = 4/3 E* sqrt(R)   | hertz 4/3E* (F = kn a delta, a = sqrt(R delta))  | hertz/material E e nu         |
-// | hertz g_n (SPEC 2)           | damping tsuji with tsuji_coefficient(e)          | damping tsuji with e          |
+// | hertz g_n (physics.md eq. (19))           | damping tsuji with tsuji_coefficient(e)          | damping tsuji with e          |
 // | mindlin k_t = 8 G* sqrt(R)   | tangential mindlin 8G* sqrt(kt/(1.5kn)) mu       | mindlin NULL 1.0 mu           |
 // | rolling mu_r r_i |F_n|       | rolling sds k_r g_r mu_r r_i/R_eff               | same                          |
 // | spinning mu_t r_c |F_n|      | twisting sds k_tw g_tw mu_t r_c(static overlap)  | twisting marshall             |
@@ -28,7 +28,7 @@ constexpr double kPi = 3.14159265358979323846;
 double tsuji_polynomial(double x);
 
 // Our Hertz damping g_n delta^(1/4) equals alpha sqrt(M kn a) with kn = 4/3 E*, a = sqrt(R delta) when
-// alpha = sqrt(5) (-ln e) / sqrt(pi^2 + ln^2 e) (SPEC 2 and 10; e -> 0 uses ln(eps) as the solver).
+// alpha = sqrt(5) (-ln e) / sqrt(pi^2 + ln^2 e) (physics.md eq. (97); e -> 0 uses ln(eps) as the solver).
 double hertz_alpha(double restitution);
 
 // The argument x with tsuji_polynomial(x) = hertz_alpha(e) (bisection; x < 0 for small e, x > 1 can
@@ -46,7 +46,7 @@ std::string contact_coefficients(const Case& c, const BodySpec& body_i, const Bo
                                  Mapping mapping);
 
 // The flat-plate contact radius sqrt(2 r d - d^2) at the static overlap under the body's weight
-// (SPEC 5 and 7 test 7): the twisting sds limit mu_tw = mu_t r_c is a constant length in LAMMPS.
+// (physics.md sec. 5.3 and 7.7): the twisting sds limit mu_tw = mu_t r_c is a constant length in LAMMPS.
 double static_contact_radius(const Case& c, const BodySpec& body, const BodySpec& plate);
 
 }  // namespace demcheck::lammps::detail

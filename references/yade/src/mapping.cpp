@@ -26,7 +26,7 @@ constexpr double kSmallestRestitution = 1e-6;
 
 json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 
-// SPEC 1: effective values of a pair; a plate (or a fixed body) has infinite radius / mass.
+// physics.md sec. 1: effective values of a pair; a plate (or a fixed body) has infinite radius / mass.
 struct Pair {
   int a = 0, b = 0;           // body indices, a < b; the plate, if any, is `plate`
   int plate = -1;
@@ -76,13 +76,13 @@ std::vector<Pair> pairs_of(const Case& c) {
   return out;
 }
 
-// SPEC 2, Hooke: k_n = 16/15 E* sqrt(R) (15 M v_c^2 / (16 E* sqrt(R)))^(1/5).
+// physics.md eq. (14), Hooke: k_n = 16/15 E* sqrt(R) (15 M v_c^2 / (16 E* sqrt(R)))^(1/5).
 double hooke_stiffness(const Pair& p, double v_c) {
   const double a = p.modulus * std::sqrt(p.radius);
   return 16.0 / 15.0 * a * std::pow(15.0 * p.mass * v_c * v_c / (16.0 * a), 0.2);
 }
 
-// SPEC 2, Hooke: g_n = sqrt(4 M k_n / (1 + (pi / ln e)^2)); e = 0 is critical, e = 1 undamped.
+// physics.md eq. (15), Hooke: g_n = sqrt(4 M k_n / (1 + (pi / ln e)^2)); e = 0 is critical, e = 1 undamped.
 double hooke_damping(const Pair& p, double k_n) {
   if (p.restitution >= 1.0) return 0.0;
   if (p.restitution <= 0.0) return std::sqrt(4.0 * p.mass * k_n);
@@ -90,7 +90,7 @@ double hooke_damping(const Pair& p, double k_n) {
   return std::sqrt(4.0 * p.mass * k_n / (1.0 + ratio * ratio));
 }
 
-// SPEC 3, Hertz-Mindlin: k_t = 8 G* sqrt(R delta), G* of two equal materials E / (4 (2-nu)(1+nu)).
+// physics.md eq. (29), Hertz-Mindlin: k_t = 8 G* sqrt(R delta), G* of two equal materials E / (4 (2-nu)(1+nu)).
 double mindlin_shear_stiffness(const Pair& p, const Material& m, double overlap) {
   const double g_star = 1.0 / (2.0 * 2.0 * (2.0 - m.poisson) * (1.0 + m.poisson) / m.young);
   return 8.0 * g_star * std::sqrt(p.radius * overlap);
@@ -187,7 +187,7 @@ CaseMapping map_case(const Case& c) {
   if (out.law == "mindlin") {
     for (const Pair& p : pairs) {
       json j{{"a", p.a}, {"b", p.b}, {"plate_index", p.plate}};
-      // e = 0 makes YADE's en path NaN (log 0). SPEC 2's limit e -> 0 uses ln(eps), but YADE's Mindlin
+      // e = 0 makes YADE's en path NaN (log 0). physics.md sec. 2.5's limit e -> 0 uses ln(eps), but YADE's Mindlin
       // damping breaks down below en ~ 1e-7 (measured at dt = 1e-5: en = 1e-7 gives e' = 0.41, en = eps
       // blows up), and betan = 1 ("critical" at every overlap) gives e' = 0.12. Measured honoured down
       // to en = 1e-6 (e' = 9.2e-7): that is the floor.
@@ -199,7 +199,7 @@ CaseMapping map_case(const Case& c) {
                                               : 1e-3 * p.radius;
         const double k_t = mindlin_shear_stiffness(p, c.materials.at(c.bodies[p.a].material), overlap);
         j["rolling_stiffness"] = kRotationalStiffnessFactor * k_t * p.sphere_radius * p.sphere_radius;
-        j["rolling_limit"] = p.rolling * p.sphere_radius;  // M_r = mu_r r |F_n| (SPEC 5)
+        j["rolling_limit"] = p.rolling * p.sphere_radius;  // M_r = mu_r r |F_n| (physics.md sec. 5)
       }
       if (constant_cohesion > 0.0) {
         // DMT adhesion of Hertz-Mindlin: F = 4 pi R gamma, constant while in contact. One gamma per scene.
@@ -246,7 +246,7 @@ CaseMapping map_case(const Case& c) {
     }
     for (std::size_t k = 0; k < c.bodies.size(); ++k) {
       const bool is_plate = c.bodies[k].shape == Shape::plate;
-      // SPEC 3, Hooke: k_t = k_n, g_t = g_n.
+      // physics.md eq. (28), Hooke: k_t = k_n, g_t = g_n.
       materials[k]["kn"] = materials[k]["ks"] = is_plate ? *k_p : k_s;
       materials[k]["cn"] = materials[k]["cs"] = is_plate ? *c_p : c_s;
     }
@@ -266,12 +266,12 @@ CaseMapping map_case(const Case& c) {
       return out;
     }
     // CohFrict: kn = E1 D1 E2 D2 / (E1 D1 + E2 D2); a facet with hertzian = True has D1 -> inf: kn = E2 2 r.
-    // poisson is the ratio ks/kn: 1 (SPEC 3, Hooke: k_t = k_n).
+    // poisson is the ratio ks/kn: 1 (physics.md eq. (28), Hooke: k_t = k_n).
     for (std::size_t k = 0; k < c.bodies.size(); ++k) {
       materials[k]["young"] = k_n / (2.0 * r);
       materials[k]["poisson"] = 1.0;
     }
-    // SPEC 5: M_t = mu_t r_c |F_n| with the flat-plate contact radius r_c = sqrt(2 r d - d^2) at the
+    // physics.md eq. (52): M_t = mu_t r_c |F_n| with the flat-plate contact radius r_c = sqrt(2 r d - d^2) at the
     // static overlap; YADE's limit is maxTwistPl |F_n|, so maxTwistPl = mu_t r_c (set per pair).
     const double contact_radius = std::sqrt(std::max(0.0, 2.0 * r * overlap - overlap * overlap));
     pair_list.push_back({{"a", p.a}, {"b", p.b}, {"plate_index", p.plate},

@@ -14,7 +14,7 @@
 
 namespace demcheck {
 
-// The seven two-body tests of SPEC section 7, and a many-body bed settling in a container (SPEC 8:
+// The seven two-body tests of physics.md sec. 7, and a many-body bed settling in a container (physics.md sec. 8:
 // the piling test's bed before its gate opens). `kind` selects the observables and closed forms.
 enum class TestKind { stack, cohesion, normal_impact, oblique_impact, sliding, rolling, spinning, settling };
 
@@ -59,7 +59,7 @@ struct ObserveParams {
 
 // [stop]: the bodies count as settled at the first check (every check_every steps, from min_time on)
 // at which the kinetic energy of the free bodies, sum 1/2 m v^2 + 1/2 I w^2, is below
-// `kinetic_energy` (the paper's piling bed settles to 1e-9 J; SPEC 8); the run goes on for hold_time
+// `kinetic_energy` (the paper's piling bed settles to 1e-9 J; physics.md sec. 8); the run goes on for hold_time
 // (the window the settled bed's mean load is measured over) and ends. run.duration is then the
 // longest the run may take.
 struct StopWhenSettled {
@@ -91,8 +91,8 @@ struct Case {
   NormalModel model = NormalModel::hooke;
   TangentialMode tangential = TangentialMode::multistep;
   CoulombReset coulomb_reset = CoulombReset::spring;  // what the Coulomb clip does to delta_t (types.h)
-  bool no_tension = false;         // clamp F_n >= 0 (SPEC section 2)
-  double characteristic_velocity = 1.0;  // v_c [m/s] of the Hooke stiffness (SPEC section 2)
+  bool no_tension = false;         // clamp F_n >= 0 (physics.md eq. (24))
+  double characteristic_velocity = 1.0;  // v_c [m/s] of the Hooke stiffness (physics.md eq. (14))
 
   double dt = 1e-5;                // [s]
   double duration = 1.0;           // [s] after the launch at t = 0

@@ -17,35 +17,35 @@ namespace demcheck {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
-// SPEC section 2: the three normal force models.
+// physics.md sec. 2: the three normal force models.
 enum class NormalModel { hooke, hertz, flores };
 
-// SPEC section 3 / 9: the tangential displacement is accumulated ("multistep", the paper's model,
+// physics.md sec. 3.2 / 9: the tangential displacement is accumulated ("multistep", the paper's model,
 // our default) or rebuilt from one step's sliding ("onestep", Chrono's default, kept as an option).
 enum class TangentialMode { multistep, onestep };
 
 // What the Coulomb clip does to the stored tangential displacement when the trial force exceeds the
-// limit (SPEC 3). spring: delta_t is rescaled so that the spring alone gives the limit force (the
-// paper, sec:chrono_tangential_force: "delta_t is scaled to match the tangential force given by the
+// limit (physics.md eqs. (35)-(36)). spring: delta_t is rescaled so that the spring alone gives the limit force (the
+// paper, Sunday et al. 2020, sec. 3.2: "delta_t is scaled to match the tangential force given by the
 // Coulomb friction condition"; our default). spring_and_dashpot: delta_t is set so that spring plus
 // dashpot give it (LAMMPS's pair granular). With a strong tangential dashpot (e -> 0) the second
 // rule loads the spring against the slip, so a decelerating contact reads as stuck while it still
 // slips (v_t < g_t a / k_t): the sliding box of test 5 then travels ~2 mm too far.
 enum class CoulombReset { spring, spring_and_dashpot };
 
-// SPEC section 4: cohesion models, all applied along -n while the bodies overlap.
+// physics.md sec. 4: cohesion models, all applied along -n while the bodies overlap.
 enum class CohesionModel { none, constant, dmt, perko };
 
 struct Cohesion {
   CohesionModel model = CohesionModel::none;
-  double constant_force = 0.0;     // C_1 [N]            (P-eq chrono_fc_const)
-  double dmt_coefficient = 0.0;    // C_2 [N m^-1/2]     (P-eq chrono_fc_dmt)
-  double hamaker = 0.0;            // A   [J]            (P-eq chrono_fc_perko_c)
+  double constant_force = 0.0;     // C_1 [N]            (physics.md eq. (37))
+  double dmt_coefficient = 0.0;    // C_2 [N m^-1/2]     (physics.md eq. (38))
+  double hamaker = 0.0;            // A   [J]            (physics.md eq. (41))
   double cleanliness = 0.0;        // S   [-]
   double separation = 0.0;         // Omega [m]
 };
 
-// One material; a pair's values are mixed by the rules of SPEC section 1 (see material.h).
+// One material; a pair's values are mixed by the rules of physics.md sec. 1 (see material.h).
 struct Material {
   std::string name;
   double young = 0.0;              // E  [Pa]

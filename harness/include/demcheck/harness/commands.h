@@ -70,7 +70,7 @@ struct BenchOptions {
   bool lammps = true;                // also run the deck through `lmp` (and `mpirun -np N lmp`)
   bool scaling = false;              // also 1k, 10k and 100k spheres
   int repeat = 3;                    // each figure is the fastest of this many runs
-  double rolling_friction = 0.09;    // mu_r of the beads (SPEC 8: the piling test's best fit)
+  double rolling_friction = 0.09;    // mu_r of the beads (physics.md sec. 8: the piling test's best fit)
   int lanes = 0;                     // solver sphere pairs at once (0: the widest this CPU runs)
   std::string json_path;             // write the figures as JSON
   std::string work_dir = "reports/bench";  // LAMMPS decks and logs

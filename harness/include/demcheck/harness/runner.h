@@ -20,7 +20,7 @@ RunOutput run_solver(const Case& c);
 enum class SolverPath { two_body, many_body };
 RunOutput run_solver(const Case& c, SolverPath path, int threads = 1);
 
-// Time-step check of SPEC 6: dt must not exceed t_c/15 of the stiffest contact.
+// Time-step check of physics.md sec. 6.3: dt must not exceed t_c/15 of the stiffest contact.
 constexpr double kStepsPerContactTime = 15.0;
 
 }  // namespace demcheck

@@ -1,5 +1,5 @@
-// Cohesion models (SPEC section 4; paper P-eq chrono_fc_const, chrono_fc_dmt, chrono_fc_perko,
-// chrono_fc_perko_c). Each returns the magnitude of an attraction that acts along -n on body j
+// Cohesion models (physics.md sec. 4, eqs. (37)-(41)).
+// Each returns the magnitude of an attraction that acts along -n on body j
 // while the bodies overlap.
 #pragma once
 

@@ -1,5 +1,5 @@
 // The fixed pipeline of one contact point, run by System and ParticleSystem alike: normal ->
-// cohesion -> Coulomb limit -> tangential (SPEC 2-4), then the force on j and both torques.
+// cohesion -> Coulomb limit -> tangential (physics.md sec. 2-4), then the force on j and both torques.
 // Rolling and spinning come after every contact force of the step (they need the bodies' loads).
 #pragma once
 
@@ -23,7 +23,7 @@ struct ContactStateOf {
 using ContactState = ContactStateOf<double>;
 
 // A contact that begins. Flores needs v_o > 0; a contact that starts at rest (tests 2, 5-7) takes
-// v_o = v_c, as Chrono does (SPEC 9). Impacts faster than v_c keep their own speed.
+// v_o = v_c, as Chrono does (physics.md sec. 9). Impacts faster than v_c keep their own speed.
 template <class T>
 ContactStateOf<T> new_contact_state(const ContactGeometryOf<T>& g, const Settings& settings) {
   ContactStateOf<T> state;
@@ -66,7 +66,7 @@ ContactForcesOf<T> contact_forces(const ContactCoefficientsOf<T>& pair, const Co
   const OverlapRootsOf<T> overlap = overlap_roots(g.overlap);
   f.normal_force = normal_force(pair.normal, overlap, g.normal_speed, state.impact_speed, settings.no_tension).total();
   f.cohesion = pair.cohesion;
-  // Coulomb limit |F_t| <= mu_s |F_n + F_c| with F_c = -C n (P-eq chono_ftmax).
+  // Coulomb limit |F_t| <= mu_s |F_n + F_c| with F_c = -C n (physics.md eq. (33)).
   const T coulomb_limit = pair.friction * lanes::abs(f.normal_force - f.cohesion);
   f.tangential = tangential_force(pair.tangential, g, overlap, state.tangential_displacement, coulomb_limit,
                                   settings.dt, settings.tangential, settings.coulomb_reset);

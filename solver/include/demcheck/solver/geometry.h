@@ -1,4 +1,4 @@
-// Contact geometry, computed once per contact point per step (SPEC section 1) and passed by const
+// Contact geometry, computed once per contact point per step (physics.md sec. 1) and passed by const
 // reference to every force law. Nothing downstream recomputes overlap, normal or relative velocity.
 #pragma once
 
@@ -47,8 +47,8 @@ void set_relative_velocity(ContactGeometryOf<T>& g, const BodyKinematicsOf<T>& i
 
 // Sphere i against sphere j: delta_n = r_i + r_j - |x_j - x_i|, n = (x_j - x_i)/|x_j - x_i|.
 // The contact point lies on each sphere's surface along n (lever arms r_i n and -r_j n, as in the
-// paper's relative velocity P-eq chono_u).
-// Note on P-eq chono_u: the paper prints "- r_i (n x w_i)"; the velocity of i's surface point
+// paper's relative velocity, physics.md eq. (5)).
+// Note on the paper's eq. 4 (physics.md eq. (5)): the paper prints "- r_i (n x w_i)"; the velocity of i's surface point
 // x_i + r_i n is v_i + w_i x (r_i n) = v_i - r_i (n x w_i), so v_j - v_i carries "+ r_i (n x w_i)".
 // We compute point velocities directly, which has the physically right sign.
 template <class T>

@@ -1,6 +1,6 @@
 // Filling a container: a seeded random cloud of non-overlapping spheres (random sequential
 // addition), and settling under gravity until the kinetic energy falls below a threshold (the
-// paper's piling test settles to 1e-9 J before the gate opens; SPEC 8).
+// paper's piling test settles to 1e-9 J before the gate opens; physics.md sec. 8).
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Pair mixing and effective values (SPEC section 1; paper appendix app:kandg, P-eq app_R..app_G).
+// Pair mixing and effective values (physics.md sec. 1.3-1.4, eqs. (7)-(11)).
 #pragma once
 
 #include <algorithm>
@@ -27,13 +27,13 @@ inline double effective_young(const Material& a, const Material& b) {
 }
 
 // G* = (2(2 - nu_i)(1 + nu_i)/E_i + 2(2 - nu_j)(1 + nu_j)/E_j)^-1. This is Mindlin's
-// 1/G* = sum (2 - nu)/G with G = E/(2(1 + nu)); the paper prints 2(2 + nu)(1 - nu), a typo (SPEC 1).
+// 1/G* = sum (2 - nu)/G with G = E/(2(1 + nu)); the paper prints 2(2 + nu)(1 - nu), a typo (physics.md sec. 1.3).
 inline double effective_shear(const Material& a, const Material& b) {
   auto term = [](const Material& m) { return 2.0 * (2.0 - m.poisson) * (1.0 + m.poisson) / m.young; };
   return 1.0 / (term(a) + term(b));
 }
 
-// Mixed coefficients of a pair: the minimum of the two materials' values (Chrono's rule, SPEC 1).
+// Mixed coefficients of a pair: the minimum of the two materials' values (Chrono's rule, physics.md sec. 1).
 struct PairCoefficients {
   double restitution = 0.0;
   double friction = 0.0;

@@ -11,7 +11,7 @@
 
 namespace demcheck::solver {
 
-// Effective values of one body pair (SPEC 1), computed once at setup.
+// Effective values of one body pair (physics.md sec. 1), computed once at setup.
 struct PairProperties {
   double young_eff = 0.0;          // E*
   double shear_eff = 0.0;          // G*

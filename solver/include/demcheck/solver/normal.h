@@ -1,5 +1,5 @@
-// Normal force models (SPEC section 2; paper P-eq chono_fn, app_hooke, app_hertz, flores,
-// test_1_flores_gn). All three share one form, F_n = k_n delta^p - g delta^q (v . n), with a
+// Normal force models (physics.md sec. 2, eqs. (13)-(24)).
+// All three share one form, F_n = k_n delta^p - g delta^q (v . n), with a
 // model-specific stiffness, damping and exponents; the parameters are computed once per body pair.
 #pragma once
 
@@ -68,11 +68,11 @@ T power(const OverlapRootsOf<T>& r, double exponent) {
 
 namespace detail {
 constexpr double kPi = 3.14159265358979323846;
-// e -> 0 uses ln(eps): finite, near-critical damping instead of an infinite one (SPEC 2 "Limits").
+// e -> 0 uses ln(eps): finite, near-critical damping instead of an infinite one (physics.md sec. 2.5).
 inline double log_restitution(double restitution) {
   return std::log(std::max(restitution, std::numeric_limits<double>::epsilon()));
 }
-// The factor -2 ln e / sqrt(ln^2 e + pi^2) * sqrt(5/6) of the Hertz-type damping (SPEC 2 and 3).
+// The factor -2 ln e / sqrt(ln^2 e + pi^2) * sqrt(5/6) of the Hertz-type damping (physics.md eq. (18)).
 inline double hertz_damping_factor(double restitution) {
   const double log_e = log_restitution(restitution);
   constexpr double sqrt_5_6 = 0.91287092917527685576;  // sqrt(5/6)
@@ -80,7 +80,7 @@ inline double hertz_damping_factor(double restitution) {
 }
 }  // namespace detail
 
-// Hooke (P-eq app_hooke): k_n = 16/15 E* sqrt(R) (15 M v_c^2 / (16 E* sqrt(R)))^(1/5),
+// Hooke (physics.md eqs. (14), (15)): k_n = 16/15 E* sqrt(R) (15 M v_c^2 / (16 E* sqrt(R)))^(1/5),
 // g_n = sqrt(4 M k_n / (1 + (pi / ln e)^2)); e = 1 gives g_n = 0.
 inline NormalParameters hooke_normal(double young_eff, double radius_eff, double mass_eff, double restitution,
                                      double characteristic_velocity) {
@@ -98,7 +98,7 @@ inline NormalParameters hooke_normal(double young_eff, double radius_eff, double
   return p;
 }
 
-// Hertz (P-eq app_hertz): k_n = 4/3 E* sqrt(R),
+// Hertz (physics.md eqs. (17), (19)): k_n = 4/3 E* sqrt(R),
 // g_n = -2 ln e / sqrt(ln^2 e + pi^2) sqrt(5/6) sqrt(3/2 M k_n), applied as g_n delta^(1/4) v_n.
 inline NormalParameters hertz_normal(double young_eff, double radius_eff, double mass_eff, double restitution) {
   NormalParameters p;
@@ -109,8 +109,8 @@ inline NormalParameters hertz_normal(double young_eff, double radius_eff, double
   return p;
 }
 
-// Flores (P-eq flores, test_1_flores_gn): F_n = k_n delta^(3/2) - c_n delta^(3/2) v_n,
-// c_n = 8/5 k_n (1 - e) / (e v_o); e clamped to [0.01, 1 - eps] (SPEC 2 "Limits").
+// Flores (physics.md eqs. (20)-(22)): F_n = k_n delta^(3/2) - c_n delta^(3/2) v_n,
+// c_n = 8/5 k_n (1 - e) / (e v_o); e clamped to [0.01, 1 - eps] (physics.md sec. 2.5).
 inline NormalParameters flores_normal(double young_eff, double radius_eff, double restitution) {
   constexpr double kMinRestitution = 0.01;
   const double e = std::clamp(restitution, kMinRestitution, 1.0 - std::numeric_limits<double>::epsilon());
@@ -142,7 +142,7 @@ NormalForceOf<T> normal_force(const NormalParametersOf<T>& p, const OverlapRoots
   T damping = p.damping * power(overlap, p.damping_exponent);
   if (p.damping_divided_by_impact_speed) damping /= impact_speed;
   f.dissipative = -damping * normal_speed;
-  // The attractive end of a Hooke or Hertz contact keeps e' = e (SPEC 2); no_tension removes it.
+  // The attractive end of a Hooke or Hertz contact keeps e' = e (physics.md sec. 2.6); no_tension removes it.
   if (no_tension) f.dissipative = lanes::select(f.total() < T(0.0), T(-f.elastic), f.dissipative);
   return f;
 }

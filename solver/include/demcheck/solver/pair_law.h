@@ -57,7 +57,7 @@ inline Vec3 sphere_spin_increment(const Vec3& torque, double inertia, double dt)
 // Throws std::invalid_argument for a box against a sphere or a box.
 PairLaw make_pair_law(const Body& i, const Body& j, const Settings& settings);
 
-// The contact duration of a pair that can touch (SPEC 6): Hooke t_c = pi sqrt(M/(k_n(1 - xi^2))),
+// The contact duration of a pair that can touch (physics.md sec. 6.3): Hooke t_c = pi sqrt(M/(k_n(1 - xi^2))),
 // Hertz and Flores the elastic Hertz time 2.87 (M^2/(R E*^2 v_c))^(1/5) at v_c.
 double contact_time(const PairLaw& pair, NormalModel model);
 

@@ -1,4 +1,4 @@
-// Rolling resistance (SPEC section 5; paper P-eq chrono_roll, chrono_vrot, chono_full_rotwf).
+// Rolling resistance (physics.md sec. 5.2, eqs. (47)-(50)).
 #pragma once
 
 #include <algorithm>
@@ -34,7 +34,7 @@ Vec3Of<T> predicted_angular_velocity(TruthOf<T> responds, const Vec3Of<T>& angul
 }
 
 // v_rot = r_i (w_i x n) - r_j (w_j x n). M_r = mu_r r |F_n| against the relative rolling:
-// on i, -mu_r r_i |F_n| u; on j, +mu_r r_j |F_n| u, with u = n x v_rot / |v_rot| (P-eq chrono_roll).
+// on i, -mu_r r_i |F_n| u; on j, +mu_r r_j |F_n| u, with u = n x v_rot / |v_rot| (physics.md eq. (49)).
 // A plate (r_j infinite) takes no torque.
 //
 // No-reversal guard: the angular velocities passed in are those the bodies would reach at the end of

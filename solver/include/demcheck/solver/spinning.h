@@ -1,4 +1,4 @@
-// Spinning (twisting) resistance (SPEC section 5; paper P-eq chrono_spin, chrono_rc).
+// Spinning (twisting) resistance (physics.md sec. 5.3, eqs. (51)-(54)).
 #pragma once
 
 #include <algorithm>
@@ -11,8 +11,8 @@
 namespace demcheck::solver {
 
 // Contact radius: two spheres r_c = sqrt(r_i^2 - x_c^2),
-// x_c = (r_i^2 - r_j^2) / (2 (r_i + r_j - d_n)) + (r_i + r_j - d_n) / 2 (P-eq chrono_rc);
-// against a flat plate r_c = sqrt(2 r_i d_n - d_n^2) (SPEC 5; not Chrono's thickness-dependent one).
+// x_c = (r_i^2 - r_j^2) / (2 (r_i + r_j - d_n)) + (r_i + r_j - d_n) / 2 (physics.md eq. (53));
+// against a flat plate r_c = sqrt(2 r_i d_n - d_n^2) (physics.md eq. (54); not Chrono's thickness-dependent one).
 template <class T>
 T contact_radius(const ContactGeometryOf<T>& g) {
   const T r_i = g.radius_i;
@@ -25,9 +25,9 @@ T contact_radius(const ContactGeometryOf<T>& g) {
 }
 
 // M_t = mu_t r_c |F_n| against the relative spin s = (w_j - w_i) . n: on i, +M_t sign(s) n; on j,
-// the opposite. The paper divides by |w_j - w_i| (P-eq chrono_spin), which makes the torque depend on
+// the opposite. The paper divides by |w_j - w_i| (Sunday et al. 2020, eq. 19), which makes the torque depend on
 // the rolling part of the relative rotation; we use the sign of the normal component, so the
-// magnitude is mu_t r_c |F_n| as SPEC 5 states.
+// magnitude is mu_t r_c |F_n| as physics.md eq. (52) states.
 // No-reversal guard, as for rolling (rolling.h): the angular velocities are those predicted at the
 // end of the step under every other load; the torques change s by -dt M_t (1/I_i + 1/I_j) sign(s),
 // and a step that would overshoot zero brings the relative spin exactly to rest instead.

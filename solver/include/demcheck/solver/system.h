@@ -76,7 +76,7 @@ class System {
   // Sum over free bodies of 1/2 m v^2 + 1/2 w . (I w), I the principal inertia (body frame for a box).
   double kinetic_energy() const;
 
-  // The shortest contact duration of any body pair (SPEC 6): Hooke t_c = pi sqrt(M/(k_n(1 - xi^2))),
+  // The shortest contact duration of any body pair (physics.md sec. 6.3): Hooke t_c = pi sqrt(M/(k_n(1 - xi^2))),
   // Hertz and Flores the elastic Hertz time 2.87 (M^2/(R E*^2 v_c))^(1/5) at v_c.
   double shortest_contact_time() const;
 
@@ -92,7 +92,7 @@ class System {
   struct ResistedContact {
     std::size_t record;            // index into contacts_
     ContactGeometry geometry;
-    double normal_force;           // F_n without cohesion (P-eq chono_fn)
+    double normal_force;           // F_n without cohesion (physics.md eq. (13))
   };
 
   std::vector<Body> bodies_;

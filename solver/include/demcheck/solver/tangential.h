@@ -1,5 +1,5 @@
-// Tangential force with stored history and the Coulomb clip (SPEC section 3; paper P-eq
-// chono_ftmax, chono_ftprime, chono_ft).
+// Tangential force with stored history and the Coulomb clip (physics.md sec. 3, eqs. (27)-(36)):
+// trial force (27), Coulomb limit (33), clip (34).
 #pragma once
 
 #include <cmath>
@@ -45,7 +45,7 @@ struct TangentialForceOf {
 using TangentialForce = TangentialForceOf<double>;
 
 // Carries the stored delta_t into the current tangent plane keeping its length (the contact frame
-// rotated since the last step; SPEC 3 "projected onto the current tangent plane").
+// rotated since the last step; physics.md eq. (31)).
 template <class T>
 Vec3Of<T> project_onto_tangent_plane(const Vec3Of<T>& displacement, const Vec3Of<T>& normal) {
   const Vec3Of<T> projected = displacement - lanes::dot(displacement, normal) * normal;

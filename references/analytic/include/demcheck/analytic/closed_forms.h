@@ -1,6 +1,6 @@
-// Closed-form predictions for the seven two-body tests of Sunday et al. 2020 (SPEC section 7).
-// Pure functions, SI units. Each cites the SPEC section and the paper equation (its LaTeX label,
-// "P-eq ...") it implements. Written independently of solver/: the harness compares the two.
+// Closed-form predictions for the seven two-body tests of Sunday et al. 2020 (physics.md sec. 7).
+// Pure functions, SI units. Each cites the docs/physics.md section and
+// equation it implements. Written independently of solver/: the harness compares the two.
 #pragma once
 
 #include <limits>
@@ -10,7 +10,7 @@
 
 namespace demcheck::analytic {
 
-// A plate's radius and a plate's or fixed body's mass (SPEC section 1).
+// A plate's radius and a plate's or fixed body's mass (physics.md sec. 1).
 inline constexpr double infinity = std::numeric_limits<double>::infinity();
 
 // The effective values, stiffnesses, damping and cohesion laws are the parameterisation's (the
@@ -31,16 +31,16 @@ using parameterisation::static_overlap;
 
 
 // Static overlap under a steady compressive load F (damping and cohesion play no part at rest):
-// P-eq app_hooke: k_n d = F  ->  d = F / k_n.
+// physics.md eq. (63): k_n d = F  ->  d = F / k_n.
 double hooke_static_overlap(double load, double normal_stiffness);
-// P-eq app_hertz: k_n d^(3/2) = F  ->  d = (F / k_n)^(2/3).
+// physics.md eq. (64): k_n d^(3/2) = F  ->  d = (F / k_n)^(2/3).
 double hertz_static_overlap(double load, double normal_stiffness);
-// P-eq app_flores: elastic part k_n d^(3/2) as Hertz  ->  d = (F / k_n)^(2/3).
+// physics.md eq. (64): elastic part k_n d^(3/2) as Hertz  ->  d = (F / k_n)^(2/3).
 double flores_static_overlap(double load, double normal_stiffness);
 
 
 // ---- Test 3, normal impact: elastic Hertz collision (e = 1) -------------------------------
-// Energy balance 1/2 M v^2 = 2/5 k_n d_max^(5/2) with k_n = 4/3 E* sqrt(R) (P-eq app_hertz):
+// Energy balance 1/2 M v^2 = 2/5 k_n d_max^(5/2) with k_n = 4/3 E* sqrt(R) (physics.md eq. (17)):
 // d_max = (15 M v^2 / (16 E* sqrt(R)))^(2/5), v the relative impact speed.
 double hertz_max_overlap(double effective_mass, double effective_radius, double effective_young,
                          double impact_speed);
@@ -48,26 +48,26 @@ double hertz_max_overlap(double effective_mass, double effective_radius, double 
 double hertz_contact_time(double effective_mass, double effective_radius, double effective_young,
                           double impact_speed);
 
-// ---- Test 4, oblique impact of a non-rotating sphere on a plate (SPEC 7) -----------------
-// P-eq two_body_phi: phi_th = atan(7/2 mu (1 + e)) [rad], from the plate normal.
+// ---- Test 4, oblique impact of a non-rotating sphere on a plate (physics.md sec. 7.4) -----------------
+// physics.md eq. (73): phi_th = atan(7/2 mu (1 + e)) [rad], from the plate normal.
 double threshold_angle(double friction, double restitution);
-// P-eq two_body_w: |w'| = 5/2 mu (1 + e) v_n / r (the paper's minus sign is the sense of spin).
+// physics.md eq. (74): |w'| = 5/2 mu (1 + e) v_n / r (the paper's minus sign is the sense of spin).
 // Valid in the full-sliding regime (phi >= phi_th).
 double spin_after(double friction, double restitution, double normal_speed, double radius);
-// P-eq two_body_et: e_t = 1 - mu (1 + e) / tan(phi), the ratio of the centre's tangential speeds
+// physics.md eq. (75): e_t = 1 - mu (1 + e) / tan(phi), the ratio of the centre's tangential speeds
 // after/before. Returns NaN for phi < phi_th: there the contact sticks before it ends, and for a
 // compliant contact the outcome depends on the tangential stiffness and damping (the tangential
 // spring may even reverse the contact-point velocity); no model-free closed form exists. The rigid
-// limit's 5/7 is not that of any compliant contact (SPEC 10, LAMMPS note).
+// limit's 5/7 is not that of any compliant contact (physics.md sec. 7.4).
 double tangential_restitution(double friction, double restitution, double impact_angle);
 
-// ---- Test 5, sliding (SPEC 7, P-eq two_body_d) -------------------------------------------
+// ---- Test 5, sliding (physics.md sec. 7.5, eq. (77)) -------------------------------------------
 // d = v0^2 / (2 mu g)
 double sliding_distance(double initial_speed, double friction, double gravity);
 // t = v0 / (mu g): constant deceleration mu g until rest.
 double sliding_stop_time(double initial_speed, double friction, double gravity);
 
-// ---- Test 6, rolling (SPEC 7 closed forms, SPEC 5 rolling torque) ------------------------
+// ---- Test 6, rolling (physics.md sec. 7.6, rolling torque eq. (49)) ------------------------
 // Moment of inertia of a solid sphere, I = 2/5 m r^2.
 double solid_sphere_inertia(double mass, double radius);
 
@@ -81,11 +81,11 @@ struct RollingPrediction {
 // A rigid sphere of radius r, mass m, inertia I, launched at v0 with no spin on a level plate.
 // Sliding: dv/dt = -mu g, dw/dt = (mu m g r - M_r) / I; slip ends at v = w r; then rolling without
 // slip decelerates at a = M_r / (r (m + I / r^2)). If M_r >= mu m g r the sphere never spins up
-// (the rolling torque cannot reverse the rotation, SPEC 5) and slides to rest: slip ends at rest.
+// (the rolling torque cannot reverse the rotation, physics.md sec. 5) and slides to rest: slip ends at rest.
 RollingPrediction rolling(double initial_speed, double friction, double rolling_friction,
                           double radius, double mass, double gravity, double inertia);
 
-// |M_t| = mu_t r_c |F_n| (P-eq chrono_spin, unit direction factor).
+// |M_t| = mu_t r_c |F_n| (physics.md eq. (52), unit direction factor).
 double spinning_torque(double spinning_friction, double contact_radius, double normal_force);
 // Constant torque decelerates the spin to rest at t = I w0 / M_t.
 double spin_stop_time(double inertia, double initial_spin, double torque);
@@ -95,14 +95,14 @@ enum class Hold { holds, separates, knife_edge };
 // Relative width of the knife edge F_c == m g: inside it, the outcome is reported, not asserted.
 inline constexpr double knife_edge_relative_width = 1e-12;
 // A body of mass m hanging under gravity g from a fixed one by cohesion F_c holds iff F_c > m g
-// (SPEC 7 test 2); F_c == m g within knife_edge_relative_width is the knife edge.
+// (physics.md sec. 7.2); F_c == m g within knife_edge_relative_width is the knife edge.
 Hold cohesion_holds(double cohesion_force, double mass, double gravity);
 // Held at rest: elastic force k_n d^p = F_c - m g (repulsive, N); balance of the hanging body.
 double settled_elastic_force(double cohesion_force, double mass, double gravity);
 // Held at rest: elastic minus cohesion = -m g (the contact carries the weight in tension).
 double settled_net_force(double mass, double gravity);
 
-// ---- Time step (SPEC 6, P-eq pile_tc, pile_damping) --------------------------------------
+// ---- Time step (physics.md sec. 6.3, eqs. (58)-(59)) --------------------------------------
 // xi = g_n / sqrt(4 M k_n)
 double hooke_damping_ratio(double normal_damping, double effective_mass, double normal_stiffness);
 // t_c = pi sqrt(M / (k_n (1 - xi^2))); infinite at critical damping (xi = 1).

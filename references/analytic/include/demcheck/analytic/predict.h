@@ -4,10 +4,10 @@
 // - the plate is the first body with shape plate;
 // - the moving body is the first body with motion free;
 // - the other body of the pair is the first sphere other than the moving body, else the plate;
-// - a plate has infinite radius and mass; a fixed or prescribed body has infinite mass (SPEC 1);
+// - a plate has infinite radius and mass; a fixed or prescribed body has infinite mass (physics.md sec. 1);
 // - the pair's restitution, friction, rolling and spinning friction are the minimum of the two
 //   materials' values, and its cohesion force the minimum of the two materials' laws evaluated at
-//   the pair's R (SPEC 1, "Chrono's rule"); E* comes from both materials (P-eq app_E);
+//   the pair's R (physics.md sec. 1, "Chrono's rule"); E* comes from both materials (physics.md eq. (9));
 // - g = |Case::gravity|, taken to act along the plate normal (the two-body tests are level).
 //
 // Metrics by Case::kind (absent when the closed form does not apply):

@@ -13,7 +13,7 @@
 
 namespace demcheck::bullet {
 
-// Bullet's per-pair contact coefficients as this adapter hands them to Bullet (SPEC 1 mixing: the
+// Bullet's per-pair contact coefficients as this adapter hands them to Bullet (physics.md sec. 1 mixing: the
 // minimum of the two materials). Bullet's rolling and spinning "frictions" are lengths: the torque
 // limit is coefficient * |F_n|.
 struct PairCoefficients {
@@ -31,7 +31,7 @@ constexpr double kSpinEnablingRollingLength = 1e-12;  // [m]
 PairCoefficients pair_coefficients(const Case& c, int a, int b);
 
 // The static overlap of the case's normal model under the weight m |g| of `body` on a plate
-// (SPEC 2: Hooke d = F/k_n, Hertz and Flores d = (F/k_n)^(2/3)); r_c = sqrt(2 r d - d^2) (SPEC 5).
+// (physics.md eqs. (63)-(64): Hooke d = F/k_n, Hertz and Flores d = (F/k_n)^(2/3)); r_c = sqrt(2 r d - d^2) (physics.md eq. (54)).
 // Bullet has no overlap: this is only used to turn mu_t into the length Bullet expects.
 double static_overlap_on_plate(const Case& c, int body, int plate);
 

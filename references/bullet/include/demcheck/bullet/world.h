@@ -1,5 +1,5 @@
 // One Case as one btDiscreteDynamicsWorld: the bodies, the solver settings that make Bullet usable
-// for this comparison (SPEC 10), stepping, and the read-back of bodies and contacts into a Frame.
+// for this comparison (physics.md sec. 10), stepping, and the read-back of bodies and contacts into a Frame.
 // Exposed (with Bullet's headers) so that tests can inspect the configuration.
 #pragma once
 
@@ -35,7 +35,7 @@ class RecordingSolver : public btSequentialImpulseConstraintSolver {
 };
 
 // The per-pair coefficient table a world's bodies point to (btCollisionObject user pointer); the
-// combine callbacks installed by CaseWorld read it (SPEC 1 minimum instead of Bullet's product).
+// combine callbacks installed by CaseWorld read it (physics.md sec. 1 minimum instead of Bullet's product).
 struct CoefficientTable {
   int body_count = 0;
   std::vector<PairCoefficients> pairs;  // body_count^2, symmetric

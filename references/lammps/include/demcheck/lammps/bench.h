@@ -27,7 +27,7 @@ struct ManySpheres {
   long steps = 0;
   int thermo_every = 100;               // kinetic energy and contact count printed every this many steps
   double skin = 0.0;                    // neighbour skin [m]; 0 = 0.1 x diameter
-  // Case's defaults, read by the mapping: v_c of the Hooke stiffness (SPEC 2) [m/s], and F_n >= 0
+  // Case's defaults, read by the mapping: v_c of the Hooke stiffness (physics.md eq. (14)) [m/s], and F_n >= 0
   // (`limit_damping`). LAMMPS always resets the Coulomb-clipped spring so that spring plus dashpot
   // give mu |F_n| (CoulombReset::spring_and_dashpot): a solver comparing trajectories should use that.
   double characteristic_velocity = 1.0;
