@@ -159,8 +159,16 @@ TEST(Spinning, HertzContactRadiusAndStopTime) {
 TEST(Cohesion, ForcesAndHold) {
   // DMT: 4 * sqrt(0.25) = 2 N; Perko: 4.3e-20 * 0.64 / (48 * 2.25e-20) * 0.25
   //   = 2.752e-20 / 1.08e-18 * 0.25 = 0.0254815 * 0.25 = 6.37037e-3 N
-  expect_rel(dmt_cohesion_force(4.0, 0.25), 2.0, 1e-15);
-  expect_rel(perko_cohesion_force(4.3e-20, 0.8, 1.5e-10, 0.25), 6.3703703704e-3, 1e-9);
+  Cohesion dmt;
+  dmt.model = CohesionModel::dmt;
+  dmt.dmt_coefficient = 4.0;
+  expect_rel(cohesion_force(dmt, 0.25), 2.0, 1e-15);
+  Cohesion perko;
+  perko.model = CohesionModel::perko;
+  perko.hamaker = 4.3e-20;
+  perko.cleanliness = 0.8;
+  perko.separation = 1.5e-10;
+  expect_rel(cohesion_force(perko, 0.25), 6.3703703704e-3, 1e-9);
   Cohesion constant;
   constant.model = CohesionModel::constant;
   constant.constant_force = 10.0;
