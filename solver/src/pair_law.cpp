@@ -2,6 +2,14 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+
+#include "demcheck/solver/cohesion_models.h"
+#include "demcheck/solver/damping_models.h"
+#include "demcheck/solver/normal_models.h"
+#include "demcheck/solver/rolling_models.h"
+#include "demcheck/solver/spinning_models.h"
+#include "demcheck/solver/tangential_models.h"
 
 namespace demcheck::solver {
 
@@ -20,9 +28,53 @@ double contact_radius_of(const Body& b) {
 }
 
 constexpr double kHertzContactTimeCoefficient = 2.87;  // t_c = 2.87 (M^2/(R E*^2 v))^(1/5)
-constexpr double kPi = 3.14159265358979323846;
+
+// Every sub-model of the pair declares whether it acts beyond contact (sub_model.h). This solver finds
+// a contact where two bodies overlap, so a law that pulls at a gap is refused once, here, instead of
+// being cut off at contact without a word.
+void refuse_beyond_contact(const Body& i, const Body& j, NormalModel model) {
+  const auto refuse = [](const Needs& needs, const auto& what) {
+    if (needs.acts_beyond_contact)
+      throw std::invalid_argument("solver: " + what() +
+                                  " acts beyond contact; contacts are found only where bodies overlap");
+  };
+  const auto quoted = [](std::string_view name) { return "\"" + std::string(name) + "\""; };
+  refuse(normal_model(model).needs, [&] { return "the normal model " + quoted(normal_model(model).name); });
+  refuse(damping_model(model).needs, [&] { return "the dashpot of " + quoted(damping_model(model).name); });
+  refuse(tangential_model(model).needs,
+         [&] { return "the tangential law of " + quoted(tangential_model(model).name); });
+  for (const Body* body : {&i, &j}) {
+    const CohesionModelEntry& cohesion = cohesion_model(body->material.cohesion.model);
+    refuse(cohesion.needs, [&] { return "the cohesion model " + quoted(cohesion.name) + " of '" + body->name + "'"; });
+  }
+  refuse(kRollingModel.needs, [] { return std::string("the rolling resistance"); });
+  refuse(kSpinningModel.needs, [] { return std::string("the spinning resistance"); });
+}
 
 }  // namespace
+
+ContactLaw build_contact_law(NormalModel model, const PairProperties& pair) {
+  const NormalModelEntry& normal = normal_model(model);
+  const DampingModelEntry& damping = damping_model(model);
+  ContactLaw law;
+  law.normal.stiffness = normal.stiffness(pair);
+  law.normal.damping = damping.coefficient(pair, law.normal.stiffness);
+  law.normal.elastic_exponent = normal.elastic_exponent;
+  law.normal.damping_exponent = damping.exponent;
+  law.normal.damping_divided_by_impact_speed = divides_by_impact_speed(damping);
+  law.tangential = tangential_model(model).build(pair, law.normal);
+  return law;
+}
+
+PairCoefficients mix(const Material& a, const Material& b, double radius_eff) {
+  PairCoefficients p;
+  p.restitution = kRestitution.mixing(a, b);
+  p.friction = kFriction.mixing(a, b);
+  p.rolling_friction = kRollingFriction.mixing(a, b);
+  p.spinning_friction = kSpinningFriction.mixing(a, b);
+  p.cohesion_force = pair_cohesion_force(a.cohesion, b.cohesion, radius_eff);
+  return p;
+}
 
 double contact_time(const PairLaw& pair, NormalModel model) {
   const PairProperties& p = pair.properties;
@@ -44,10 +96,11 @@ PairLaw make_pair_law(const Body& i, const Body& j, const Settings& settings) {
     throw std::invalid_argument("solver: box '" + i.name + "' can only touch plates, not '" + j.name + "'");
   pair.can_touch = plate_pair || sphere_pair;
   if (!pair.can_touch) return pair;
-  pair.coefficients = mix(i.material, j.material);
+  refuse_beyond_contact(i, j, settings.model);
   pair.properties.young_eff = effective_young(i.material, j.material);
   pair.properties.shear_eff = effective_shear(i.material, j.material);
   pair.properties.radius_eff = effective_radius(contact_radius_of(i), contact_radius_of(j));
+  pair.coefficients = mix(i.material, j.material, pair.properties.radius_eff);
   pair.properties.mass_eff = effective_mass(response_mass(i), response_mass(j));
   if (!std::isfinite(pair.properties.mass_eff)) pair.properties.mass_eff = i.mass;  // two immovable bodies
   pair.properties.restitution = pair.coefficients.restitution;

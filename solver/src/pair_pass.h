@@ -91,10 +91,11 @@ void store(std::vector<double> (&field)[3], long base, int lanes, const V3<T>& x
   store(field[2], base, lanes, x.z);
 }
 
-// The exponents of the registry's models (normal.h, tangential.h) as constants of the pass: the
-// power functions then reduce to their square roots at compile time, and the pass holds no
-// std::pow call (around which every vector register would be spilled). A law whose exponents are
-// none of these runs with its own (LawExponents): the constants never decide a result, only speed.
+// The exponents of the registries' models (normal_models.h, damping_models.h, tangential_models.h)
+// as constants of the pass: the power functions then reduce to their square roots at compile time,
+// and the pass holds no std::pow call (around which every vector register would be spilled). A law
+// whose exponents are none of these runs with its own (LawExponents): the constants never decide a
+// result, only speed.
 template <double elastic, double damping, bool divided, double spring, double dashpot>
 struct FixedExponents {
   static constexpr bool reads_impact_speed = divided;  // else v_o is neither read nor kept

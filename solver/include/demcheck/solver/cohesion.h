@@ -1,6 +1,6 @@
-// Cohesion models (SPEC section 4; paper P-eq chrono_fc_const, chrono_fc_dmt, chrono_fc_perko,
-// chrono_fc_perko_c). Each returns the magnitude of an attraction that acts along -n on body j
-// while the bodies overlap.
+// Cohesion laws (physics.md sec. 4.1). Each gives the magnitude F_c >= 0 of one material's attraction
+// at the pair's effective radius R; it acts along -n on body j while the bodies overlap. A pair's F_c
+// and the table of laws: cohesion_models.h.
 #pragma once
 
 #include <cmath>
@@ -9,16 +9,17 @@
 
 namespace demcheck::solver {
 
-// F_c = C_1 (constant), C_2 sqrt(R) (DMT), A S^2 / (48 Omega^2) R (Perko); none gives 0.
-inline double cohesion_force(const Cohesion& c, double radius_eff) {
-  switch (c.model) {
-    case CohesionModel::none: return 0.0;
-    case CohesionModel::constant: return c.constant_force;
-    case CohesionModel::dmt: return c.dmt_coefficient * std::sqrt(radius_eff);
-    case CohesionModel::perko:
-      return c.hamaker * c.cleanliness * c.cleanliness / (48.0 * c.separation * c.separation) * radius_eff;
-  }
-  return 0.0;
+inline double no_cohesion(const Cohesion&, double) { return 0.0; }
+
+// physics.md eq. (37): F_c = C_1.
+inline double constant_cohesion(const Cohesion& c, double) { return c.constant_force; }
+
+// physics.md eq. (38): F_c = C_2 sqrt(R) (Chrono's "DMT"; the DMT theory is linear in R, eq. (39)).
+inline double dmt_cohesion(const Cohesion& c, double radius_eff) { return c.dmt_coefficient * std::sqrt(radius_eff); }
+
+// physics.md eqs. (40), (41): F_c = C_3 R with C_3 = A S^2 / (48 Omega^2).
+inline double perko_cohesion(const Cohesion& c, double radius_eff) {
+  return c.hamaker * c.cleanliness * c.cleanliness / (48.0 * c.separation * c.separation) * radius_eff;
 }
 
 }  // namespace demcheck::solver

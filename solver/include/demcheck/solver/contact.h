@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "demcheck/solver/cohesion.h"
 #include "demcheck/solver/geometry.h"
 #include "demcheck/solver/normal.h"
 #include "demcheck/solver/pair_law.h"
@@ -37,13 +36,12 @@ struct ContactCoefficientsOf {
   NormalParametersOf<T> normal;
   TangentialParametersOf<T> tangential;
   T friction = T(0.0);  // mu_s
-  T cohesion = T(0.0);  // F_c (cohesion.h: a constant of the pair)
+  T cohesion = T(0.0);  // F_c, a constant of the pair (cohesion_models.h)
 };
 using ContactCoefficients = ContactCoefficientsOf<double>;
 
 inline ContactCoefficients contact_coefficients(const PairLaw& pair) {
-  return {pair.law.normal, pair.law.tangential, pair.coefficients.friction,
-          cohesion_force(pair.coefficients.cohesion, pair.properties.radius_eff)};
+  return {pair.law.normal, pair.law.tangential, pair.coefficients.friction, pair.coefficients.cohesion_force};
 }
 
 template <class T>

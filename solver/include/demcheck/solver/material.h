@@ -1,4 +1,5 @@
-// Pair mixing and effective values (SPEC section 1; paper appendix app:kandg, P-eq app_R..app_G).
+// Effective values of a body pair (physics.md sec. 1.3) and the pair's mixed coefficients
+// (physics.md sec. 1.4, sec. 4.3).
 #pragma once
 
 #include <algorithm>
@@ -27,37 +28,30 @@ inline double effective_young(const Material& a, const Material& b) {
 }
 
 // G* = (2(2 - nu_i)(1 + nu_i)/E_i + 2(2 - nu_j)(1 + nu_j)/E_j)^-1. This is Mindlin's
-// 1/G* = sum (2 - nu)/G with G = E/(2(1 + nu)); the paper prints 2(2 + nu)(1 - nu), a typo (SPEC 1).
+// 1/G* = sum (2 - nu)/G with G = E/(2(1 + nu)); the paper prints 2(2 + nu)(1 - nu), a typo
+// (physics.md sec. 1.3).
 inline double effective_shear(const Material& a, const Material& b) {
   auto term = [](const Material& m) { return 2.0 * (2.0 - m.poisson) * (1.0 + m.poisson) / m.young; };
   return 1.0 / (term(a) + term(b));
 }
 
-// Mixed coefficients of a pair: the minimum of the two materials' values (Chrono's rule, SPEC 1).
-struct PairCoefficients {
-  double restitution = 0.0;
-  double friction = 0.0;
-  double rolling_friction = 0.0;
-  double spinning_friction = 0.0;
-  Cohesion cohesion;  // the weaker material's cohesion (the one with the smaller constant/coefficient)
+// Effective values of one body pair, computed once at setup.
+struct PairProperties {
+  double young_eff = 0.0;          // E*
+  double shear_eff = 0.0;          // G*
+  double radius_eff = 0.0;         // R
+  double mass_eff = 0.0;           // M
+  double restitution = 0.0;        // e (mixed)
+  double characteristic_velocity = 1.0;  // v_c (Hooke stiffness)
 };
 
-inline PairCoefficients mix(const Material& a, const Material& b) {
-  PairCoefficients p;
-  p.restitution = std::min(a.restitution, b.restitution);
-  p.friction = std::min(a.friction, b.friction);
-  p.rolling_friction = std::min(a.rolling_friction, b.rolling_friction);
-  p.spinning_friction = std::min(a.spinning_friction, b.spinning_friction);
-  // Cohesion only acts when both materials name the same model; its parameters are the minima.
-  if (a.cohesion.model == b.cohesion.model) {
-    p.cohesion.model = a.cohesion.model;
-    p.cohesion.constant_force = std::min(a.cohesion.constant_force, b.cohesion.constant_force);
-    p.cohesion.dmt_coefficient = std::min(a.cohesion.dmt_coefficient, b.cohesion.dmt_coefficient);
-    p.cohesion.hamaker = std::min(a.cohesion.hamaker, b.cohesion.hamaker);
-    p.cohesion.cleanliness = std::min(a.cohesion.cleanliness, b.cohesion.cleanliness);
-    p.cohesion.separation = std::max(a.cohesion.separation, b.cohesion.separation);  // larger gap = weaker
-  }
-  return p;
-}
+// The mixed coefficients of a pair, each by its sub-model's rule (the registries' `mixing`).
+struct PairCoefficients {
+  double restitution = 0.0;        // e
+  double friction = 0.0;           // mu_s
+  double rolling_friction = 0.0;   // mu_r
+  double spinning_friction = 0.0;  // mu_t
+  double cohesion_force = 0.0;     // F_c [N], a constant of the pair (cohesion_models.h)
+};
 
 }  // namespace demcheck::solver

@@ -1,6 +1,7 @@
-// Normal force models (SPEC section 2; paper P-eq chono_fn, app_hooke, app_hertz, flores,
-// test_1_flores_gn). All three share one form, F_n = k_n delta^p - g delta^q (v . n), with a
-// model-specific stiffness, damping and exponents; the parameters are computed once per body pair.
+// Normal force (physics.md sec. 2). Every model has the form F_n = k_n delta^p - c delta^q (v . n)
+// (physics.md eq. (13)): the stiffness k_n and the exponent p are the normal model's (here and
+// normal_models.h), the damping c and q its dashpot's (damping.h, damping_models.h); the parameters
+// are computed once per body pair.
 #pragma once
 
 #include <algorithm>
@@ -17,7 +18,7 @@ namespace demcheck::solver {
 template <class T>
 struct NormalParametersOf {
   T stiffness = T(0.0);            // k_n  [N/m^p]
-  T damping = T(0.0);              // g_n  (hooke, hertz) or the Flores factor 8/5 k_n (1-e)/e
+  T damping = T(0.0);              // g_n (hooke, hertz) or the Flores factor 8/5 k_n (1-e)/e
   double elastic_exponent = 1.0;   // p
   double damping_exponent = 0.0;   // q
   bool damping_divided_by_impact_speed = false;  // Flores: c_n = damping / v_o
@@ -66,61 +67,18 @@ T power(const OverlapRootsOf<T>& r, double exponent) {
   return lanes::pow(r.overlap, exponent);
 }
 
-namespace detail {
-constexpr double kPi = 3.14159265358979323846;
-// e -> 0 uses ln(eps): finite, near-critical damping instead of an infinite one (SPEC 2 "Limits").
-inline double log_restitution(double restitution) {
-  return std::log(std::max(restitution, std::numeric_limits<double>::epsilon()));
-}
-// The factor -2 ln e / sqrt(ln^2 e + pi^2) * sqrt(5/6) of the Hertz-type damping (SPEC 2 and 3).
-inline double hertz_damping_factor(double restitution) {
-  const double log_e = log_restitution(restitution);
-  constexpr double sqrt_5_6 = 0.91287092917527685576;  // sqrt(5/6)
-  return -2.0 * log_e / std::sqrt(log_e * log_e + kPi * kPi) * sqrt_5_6;
-}
-}  // namespace detail
-
-// Hooke (P-eq app_hooke): k_n = 16/15 E* sqrt(R) (15 M v_c^2 / (16 E* sqrt(R)))^(1/5),
-// g_n = sqrt(4 M k_n / (1 + (pi / ln e)^2)); e = 1 gives g_n = 0.
-inline NormalParameters hooke_normal(double young_eff, double radius_eff, double mass_eff, double restitution,
-                                     double characteristic_velocity) {
-  NormalParameters p;
+// Hooke (physics.md eq. (14)): k_n = 16/15 E* sqrt(R) (15 M v_c^2 / (16 E* sqrt(R)))^(1/5), the
+// linear spring that reaches a Hertz contact's maximum overlap when both are hit at v_c.
+inline double hooke_stiffness(double young_eff, double radius_eff, double mass_eff, double characteristic_velocity) {
   const double sqrt_r = std::sqrt(radius_eff);
-  p.stiffness = 16.0 / 15.0 * young_eff * sqrt_r *
-                std::pow(15.0 * mass_eff * characteristic_velocity * characteristic_velocity /
-                             (16.0 * young_eff * sqrt_r), 0.2);
-  const double log_e = detail::log_restitution(restitution);
-  p.damping = log_e == 0.0 ? 0.0
-                           : std::sqrt(4.0 * mass_eff * p.stiffness /
-                                       (1.0 + (detail::kPi / log_e) * (detail::kPi / log_e)));
-  p.elastic_exponent = 1.0;
-  p.damping_exponent = 0.0;
-  return p;
+  return 16.0 / 15.0 * young_eff * sqrt_r *
+         std::pow(15.0 * mass_eff * characteristic_velocity * characteristic_velocity / (16.0 * young_eff * sqrt_r),
+                  0.2);
 }
 
-// Hertz (P-eq app_hertz): k_n = 4/3 E* sqrt(R),
-// g_n = -2 ln e / sqrt(ln^2 e + pi^2) sqrt(5/6) sqrt(3/2 M k_n), applied as g_n delta^(1/4) v_n.
-inline NormalParameters hertz_normal(double young_eff, double radius_eff, double mass_eff, double restitution) {
-  NormalParameters p;
-  p.stiffness = 4.0 / 3.0 * young_eff * std::sqrt(radius_eff);
-  p.damping = detail::hertz_damping_factor(restitution) * std::sqrt(1.5 * mass_eff * p.stiffness);
-  p.elastic_exponent = 1.5;
-  p.damping_exponent = 0.25;
-  return p;
-}
-
-// Flores (P-eq flores, test_1_flores_gn): F_n = k_n delta^(3/2) - c_n delta^(3/2) v_n,
-// c_n = 8/5 k_n (1 - e) / (e v_o); e clamped to [0.01, 1 - eps] (SPEC 2 "Limits").
-inline NormalParameters flores_normal(double young_eff, double radius_eff, double restitution) {
-  constexpr double kMinRestitution = 0.01;
-  const double e = std::clamp(restitution, kMinRestitution, 1.0 - std::numeric_limits<double>::epsilon());
-  NormalParameters p;
-  p.stiffness = 4.0 / 3.0 * young_eff * std::sqrt(radius_eff);
-  p.damping = 8.0 / 5.0 * p.stiffness * (1.0 - e) / e;
-  p.elastic_exponent = 1.5;
-  p.damping_exponent = 1.5;
-  p.damping_divided_by_impact_speed = true;
-  return p;
+// Hertz and Flores (physics.md eq. (17)): k_n = 4/3 E* sqrt(R), elastic force k_n delta^(3/2).
+inline double hertz_stiffness(double young_eff, double radius_eff) {
+  return 4.0 / 3.0 * young_eff * std::sqrt(radius_eff);
 }
 
 // The normal force on body j along n, split into its elastic and dissipative parts (positive =
@@ -142,7 +100,8 @@ NormalForceOf<T> normal_force(const NormalParametersOf<T>& p, const OverlapRoots
   T damping = p.damping * power(overlap, p.damping_exponent);
   if (p.damping_divided_by_impact_speed) damping /= impact_speed;
   f.dissipative = -damping * normal_speed;
-  // The attractive end of a Hooke or Hertz contact keeps e' = e (SPEC 2); no_tension removes it.
+  // The attractive end of a Hooke or Hertz contact keeps e' = e (physics.md sec. 2.6); no_tension
+  // removes it.
   if (no_tension) f.dissipative = lanes::select(f.total() < T(0.0), T(-f.elastic), f.dissipative);
   return f;
 }

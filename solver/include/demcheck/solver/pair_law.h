@@ -1,6 +1,7 @@
 // The fixed data of one body pair, built once from the two bodies: mixed coefficients, effective
 // values and the contact law. Both the two-body System and the many-body ParticleSystem build it
-// here, so a pair has the same law whichever path runs it.
+// here, so a pair has the same law whichever path runs it. The sub-model registries
+// (normal_models.h and the rest, sub_model.h) are read here, at setup, and nowhere in the force path.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -8,7 +9,8 @@
 
 #include "demcheck/solver/geometry.h"
 #include "demcheck/solver/material.h"
-#include "demcheck/solver/models.h"
+#include "demcheck/solver/normal.h"
+#include "demcheck/solver/tangential.h"
 
 namespace demcheck::solver {
 
@@ -39,6 +41,12 @@ struct Settings {
   double gravity_start = 0.0;            // [s]
 };
 
+// The normal and tangential parameters of a pair: its normal model's spring, dashpot and tangential law.
+struct ContactLaw {
+  NormalParameters normal;
+  TangentialParameters tangential;
+};
+
 struct PairLaw {
   bool can_touch = false;
   PairCoefficients coefficients;
@@ -53,8 +61,16 @@ inline bool moves_freely(const Body& b) { return b.motion == Motion::free && b.s
 // (w x I w = 0): the angular velocity gains dt T / I in a semi-implicit Euler step.
 inline Vec3 sphere_spin_increment(const Vec3& torque, double inertia, double dt) { return dt * torque / inertia; }
 
+// The contact law of `model` for a pair (normal_models.h, damping_models.h, tangential_models.h).
+ContactLaw build_contact_law(NormalModel model, const PairProperties& pair);
+
+// The mixed coefficients of two materials, each by its sub-model's mixing (physics.md sec. 1.4), and
+// the pair's cohesion at its R (physics.md sec. 4.3).
+PairCoefficients mix(const Material& a, const Material& b, double radius_eff);
+
 // The law of body i against body j (j a plate, or both spheres; a box only against a plate).
-// Throws std::invalid_argument for a box against a sphere or a box.
+// Throws std::invalid_argument for a box against a sphere or a box, and for a sub-model that acts
+// beyond contact (contacts are found where bodies overlap).
 PairLaw make_pair_law(const Body& i, const Body& j, const Settings& settings);
 
 // The contact duration of a pair that can touch (SPEC 6): Hooke t_c = pi sqrt(M/(k_n(1 - xi^2))),

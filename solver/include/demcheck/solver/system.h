@@ -9,7 +9,6 @@
 
 #include "demcheck/solver/geometry.h"
 #include "demcheck/solver/material.h"
-#include "demcheck/solver/models.h"
 #include "demcheck/solver/contact.h"
 #include "demcheck/solver/pair_law.h"
 

@@ -1,10 +1,11 @@
-// Tangential force with stored history and the Coulomb clip (SPEC section 3; paper P-eq
-// chono_ftmax, chono_ftprime, chono_ft).
+// Tangential force with stored history and the Coulomb clip (physics.md sec. 3). Which spring and
+// dashpot a normal model has: tangential_models.h.
 #pragma once
 
 #include <cmath>
 #include <type_traits>
 
+#include "demcheck/solver/damping.h"
 #include "demcheck/solver/geometry.h"
 #include "demcheck/solver/normal.h"
 
@@ -19,18 +20,18 @@ struct TangentialParametersOf {
 };
 using TangentialParameters = TangentialParametersOf<double>;
 
-// Hooke: k_t = k_n, g_t = g_n, s = q = 0.
+// Hooke (physics.md eq. (28)): k_t = k_n, g_t = g_n, s = q = 0.
 inline TangentialParameters hooke_tangential(const NormalParameters& normal) {
   return {normal.stiffness, normal.damping, 0.0, 0.0};
 }
 
-// Hertz and Flores: k_t = 8 G* sqrt(R), g_t = -2 ln e / sqrt(ln^2 e + pi^2) sqrt(5/6) sqrt(M k_t),
+// Hertz and Flores (physics.md eqs. (29), (30)): k_t = 8 G* sqrt(R), g_t = h(e) sqrt(M k_t),
 // s = 1/2, q = 1/4 (Mindlin: k_t delta^(1/2) = 8 G* a with a = sqrt(R delta)).
 inline TangentialParameters mindlin_tangential(double shear_eff, double radius_eff, double mass_eff,
                                                double restitution) {
   TangentialParameters p;
   p.stiffness = 8.0 * shear_eff * std::sqrt(radius_eff);
-  p.damping = detail::hertz_damping_factor(restitution) * std::sqrt(mass_eff * p.stiffness);
+  p.damping = hertz_damping_factor(restitution) * std::sqrt(mass_eff * p.stiffness);
   p.stiffness_exponent = 0.5;
   p.damping_exponent = 0.25;
   return p;
