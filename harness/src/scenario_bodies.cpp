@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "demcheck/solver/cohesion_models.h"
 #include "scenario_parts.h"
 
 namespace demcheck::scenario_detail {
@@ -20,11 +21,6 @@ constexpr double kPerpendicularTolerance = 1e-9;
 constexpr std::array<std::string_view, 7> kMaterialKeys{
     "young", "poisson", "restitution", "friction", "rolling_friction", "spinning_friction", "cohesion"};
 
-constexpr std::array<std::string_view, 6> kCohesionKeys{
-    "model", "force", "coefficient", "hamaker", "cleanliness", "separation"};
-constexpr std::array<std::string_view, 5> kCohesionParameters{
-    "force", "coefficient", "hamaker", "cleanliness", "separation"};
-
 constexpr std::array<std::string_view, 12> kBodyKeys{
     "shape",    "material", "radius",   "mass",             "half_extents", "corner_radius",
     "position", "normal",   "velocity", "angular_velocity", "motion",       "impact"};
@@ -32,14 +28,31 @@ constexpr std::array<std::string_view, 5> kShapeKeys{"radius", "mass", "half_ext
                                                      "normal"};
 constexpr std::array<std::string_view, 4> kImpactKeys{"normal_speed", "angle_deg", "normal", "tangent"};
 
-std::vector<std::string_view> cohesion_keys_of(CohesionModel model) {
-  switch (model) {
-    case CohesionModel::none: return {};
-    case CohesionModel::constant: return {"force"};
-    case CohesionModel::dmt: return {"coefficient"};
-    case CohesionModel::perko: return {"hamaker", "cleanliness", "separation"};
+// The keys of a cohesion law's parameters (solver/cohesion_models.h), in the registry's order.
+std::vector<std::string_view> cohesion_keys_of(const solver::CohesionModelEntry& law) {
+  std::vector<std::string_view> keys;
+  for (const solver::CohesionParameter& p : law.parameters) keys.push_back(p.key);
+  return keys;
+}
+
+// Every law's parameter keys, each once: a key of another law is refused by name (refuse_keys).
+std::vector<std::string_view> every_cohesion_parameter() {
+  std::vector<std::string_view> keys;
+  for (const solver::CohesionModelEntry& law : solver::kCohesionModels)
+    for (const solver::CohesionParameter& p : law.parameters)
+      if (std::find(keys.begin(), keys.end(), p.key) == keys.end()) keys.push_back(p.key);
+  return keys;
+}
+
+// The values a parameter may take (solver/sub_model.h) as the reader's bound.
+Bound bound_of(solver::Domain domain) {
+  switch (domain) {
+    case solver::Domain::positive: return kPositive;
+    case solver::Domain::non_negative: return kNonNegative;
+    case solver::Domain::unit_interval: return kUnitInterval;
+    case solver::Domain::poisson_ratio: return kPoisson;
   }
-  return {};
+  return kAnyNumber;
 }
 
 std::vector<std::string_view> shape_keys_of(Shape shape) {
@@ -67,21 +80,15 @@ void refuse_keys(const Section& s, std::span<const std::string_view> candidates,
 }
 
 Cohesion read_cohesion(const Section& s) {
-  s.allow_only(kCohesionKeys);
+  const std::vector<std::string_view> parameters = every_cohesion_parameter();
+  std::vector<std::string_view> allowed{"model"};
+  allowed.insert(allowed.end(), parameters.begin(), parameters.end());
+  s.allow_only(allowed);
   Cohesion c;
   c.model = s.keyword("model", kCohesionModelNames);
-  refuse_keys(s, kCohesionParameters, cohesion_keys_of(c.model),
-              fmt::format("cohesion model \"{}\"", name_of(kCohesionModelNames, c.model)));
-  switch (c.model) {
-    case CohesionModel::none: break;
-    case CohesionModel::constant: c.constant_force = s.number("force", kNonNegative); break;
-    case CohesionModel::dmt: c.dmt_coefficient = s.number("coefficient", kNonNegative); break;
-    case CohesionModel::perko:
-      c.hamaker = s.number("hamaker", kPositive);
-      c.cleanliness = s.number("cleanliness", kUnitInterval);
-      c.separation = s.number("separation", kPositive);
-      break;
-  }
+  const solver::CohesionModelEntry& law = solver::cohesion_model(c.model);
+  refuse_keys(s, parameters, cohesion_keys_of(law), fmt::format("cohesion model \"{}\"", law.name));
+  for (const solver::CohesionParameter& p : law.parameters) c.*p.field = s.number(p.key, bound_of(p.domain));
   return c;
 }
 
