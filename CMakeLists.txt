@@ -104,16 +104,59 @@ target_compile_definitions(demcheck_harness PUBLIC DEMCHECK_PLOT_SCRIPT="${CMAKE
 add_executable(demcheck harness/src/main.cpp)
 target_link_libraries(demcheck PRIVATE demcheck_harness CLI11::CLI11)
 
+# tests/support: the builders the tests share (rows, scenario texts, cases, glass beads, scratch
+# folders), header only; tools/measure uses some of them too.
+add_library(demcheck_test_support INTERFACE)
+target_include_directories(demcheck_test_support INTERFACE tests)
+
+# Hand measurements of the reference codes (tools/measure/README.md), built only when asked for.
+foreach(measure IN ITEMS lammps_scenarios lammps_bench yade_scenarios)
+  add_executable(demcheck_measure_${measure} EXCLUDE_FROM_ALL tools/measure/${measure}.cpp)
+  target_link_libraries(demcheck_measure_${measure} PRIVATE demcheck_harness demcheck_test_support)
+endforeach()
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
-  file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
-  add_executable(demcheck_tests ${TEST_SOURCES})
-  target_link_libraries(demcheck_tests PRIVATE demcheck_harness GTest::gtest GTest::gtest_main)
-  target_compile_definitions(demcheck_tests PRIVATE
-    DEMCHECK_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
-    DEMCHECK_CLI="$<TARGET_FILE:demcheck>")
-  add_dependencies(demcheck_tests demcheck)
   include(GoogleTest)
-  gtest_discover_tests(demcheck_tests DISCOVERY_TIMEOUT 60)
+  # Two executables, labelled for ctest: `integration` runs a program outside the build (lmp, yade,
+  # mpirun, python3 with matplotlib) or the demcheck command line; `unit` is everything else (in
+  # process; /bin/sh scripts may stand in for the reference programs). `ctest -L unit` needs only
+  # the build's packages.
+  set(DEMCHECK_INTEGRATION_TEST_SOURCES
+    tests/harness/cli_test.cpp
+    tests/harness/nightly_cli_test.cpp
+    tests/harness/report_plots_test.cpp
+    tests/references/lammps_bench_run_test.cpp
+    tests/references/lammps_run_test.cpp
+    tests/references/yade_run_test.cpp)
+  file(GLOB_RECURSE DEMCHECK_UNIT_TEST_SOURCES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} tests/*.cpp)
+  list(REMOVE_ITEM DEMCHECK_UNIT_TEST_SOURCES ${DEMCHECK_INTEGRATION_TEST_SOURCES})
+  foreach(kind IN ITEMS unit integration)
+    string(TOUPPER ${kind} KIND)
+    add_executable(demcheck_${kind}_tests ${DEMCHECK_${KIND}_TEST_SOURCES})
+    target_link_libraries(demcheck_${kind}_tests PRIVATE demcheck_harness demcheck_test_support GTest::gtest
+      GTest::gtest_main)
+    # The tests run from the build tree and are never installed: unlike the demcheck executable they
+    # find the source tree's files through this absolute path (tests/support/paths.h).
+    target_compile_definitions(demcheck_${kind}_tests PRIVATE
+      DEMCHECK_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
+    gtest_discover_tests(demcheck_${kind}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${kind})
+  endforeach()
+  target_compile_definitions(demcheck_integration_tests PRIVATE DEMCHECK_CLI="$<TARGET_FILE:demcheck>")
+  add_dependencies(demcheck_integration_tests demcheck)
+
+  # The mutation check (tools/mutation-check): rebuilds and verifies the tree once per planted
+  # defect, far too long for `make test`. Label `mutation`; disabled unless DEMCHECK_MUTATION_TESTS
+  # is ON, then `ctest -L mutation` runs it (`make test` excludes the label in any case).
+  option(DEMCHECK_MUTATION_TESTS "let ctest run the mutation check (ctest -L mutation)" OFF)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/tools/mutation-check)
+    add_test(NAME MutationCheck
+      COMMAND ${CMAKE_SOURCE_DIR}/tools/mutation-check --out ${CMAKE_BINARY_DIR}/mutation
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(MutationCheck PROPERTIES LABELS mutation TIMEOUT 86400)
+    if(NOT DEMCHECK_MUTATION_TESTS)
+      set_tests_properties(MutationCheck PROPERTIES DISABLED TRUE)
+    endif()
+  endif()
 endif()

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_helpers.h"
+#include "support/scenarios.h"
 
 namespace {
 
@@ -30,43 +31,16 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
-// A short valid scenario: the Hertz e = 0.5 head-on impact.
-const char* kImpact = R"(
-[test]
-name = "normal_impact"
-
-[run]
-models = ["hertz"]
-dt = 2e-5
-duration = 0.04
-
-[materials.bead]
-young = 0.5e6
-poisson = 0.3
-restitution = 0.5
-
-[bodies.left]
-shape = "sphere"
-material = "bead"
-radius = 0.5
-mass = 1.0
-position = [0, 0, -0.5025]
-velocity = [0, 0, 1.0]
-
-[bodies.right]
-shape = "sphere"
-material = "bead"
-radius = 0.5
-mass = 1.0
-position = [0, 0, 0.5025]
-velocity = [0, 0, -1.0]
-)";
+// A short valid scenario: the Hertz e = 0.5 head-on impact (its line numbers: support/scenarios.h).
+constexpr std::string_view kImpact = demcheck::test::kSpheresHeadOn;
+using demcheck::test::ScenarioText;
 
 TEST(Cli, MisspelledKeyExitsTwoNamingFileLineAndKeyAndWritesNothing) {
   const fs::path dir = fresh_dir("misspelled");
-  std::string text = kImpact;
-  text.replace(text.find("radius = 0.5\nmass = 1.0\nposition = [0, 0, 0.5025]"), 6, "radus");
-  std::ofstream(dir / "bad.toml") << text;
+  std::ofstream(dir / "bad.toml") << ScenarioText(kImpact)
+                                          .replace("radius = 0.5\nmass = 1.0\nposition = [0, 0, 0.5025]",
+                                                   "radus = 0.5\nmass = 1.0\nposition = [0, 0, 0.5025]")
+                                          .str();
   const Result r = demcheck("run " + (dir / "bad.toml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   // The line of `radus` in the file above: line 26.
@@ -76,9 +50,7 @@ TEST(Cli, MisspelledKeyExitsTwoNamingFileLineAndKeyAndWritesNothing) {
 
 TEST(Cli, OutOfRangeRestitutionExitsTwo) {
   const fs::path dir = fresh_dir("range");
-  std::string text = kImpact;
-  text.replace(text.find("restitution = 0.5"), 17, "restitution = 1.5");
-  std::ofstream(dir / "bad.toml") << text;
+  std::ofstream(dir / "bad.toml") << ScenarioText(kImpact).set("materials.bead.restitution", "1.5").str();
   const Result r = demcheck("run " + (dir / "bad.toml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("materials.bead.restitution"), std::string::npos) << r.output;
@@ -122,9 +94,7 @@ TEST(Cli, TimeStepAboveAFifteenthOfTheContactTimeIsAWarning) {
   // Hertz, M = 0.5, R = 0.25, v_c = 1: t_c = 2.87 (0.25 / (0.25 * 274725^2 * 1))^(1/5) = 19.2 ms,
   // so t_c / 15 = 1.28 ms; dt = 2 ms must be flagged (SPEC 6), and the run still completes.
   const fs::path dir = fresh_dir("dt_warning");
-  std::string text = kImpact;
-  text.replace(text.find("dt = 2e-5"), 9, "dt = 2e-3");
-  std::ofstream(dir / "coarse.toml") << text;
+  std::ofstream(dir / "coarse.toml") << ScenarioText(kImpact).set("run.dt", "2e-3").str();
   const Result r = demcheck("run " + (dir / "coarse.toml").string() + " --out " + (dir / "out").string());
   EXPECT_NE(r.output.find("warning:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("t_c/15"), std::string::npos) << r.output;
@@ -136,9 +106,8 @@ TEST(Cli, TimeStepAboveAFifteenthOfTheContactTimeIsAWarning) {
 TEST(Cli, IdenticalInputsOfTwoVariantsRunOnce) {
   const fs::path dir = fresh_dir("identical_inputs");
   fs::create_directories(dir / "scenarios");
-  std::string impact = kImpact;
-  impact.replace(impact.find("models = [\"hertz\"]"), 18, "models = [\"hooke\", \"hertz\"]");
-  std::ofstream(dir / "scenarios" / "impact.toml") << impact;
+  std::ofstream(dir / "scenarios" / "impact.toml")
+      << ScenarioText(kImpact).set("run.models", "[\"hooke\", \"hertz\"]").str();
   const fs::path counter = dir / "runs.txt";
   const fs::path fake = dir / "fake-lmp";
   std::ofstream(fake) << "#!/bin/sh\necho \"$PWD\" >> " << counter.string() << "\nexit 1\n";

@@ -9,11 +9,12 @@
 #include "demcheck/harness/observables.h"
 #include "demcheck/harness/scenario.h"
 #include "demcheck/harness/verify.h"
+#include "support/paths.h"
 
 namespace demcheck {
 namespace {
 
-std::string scenario_path(const std::string& name) { return std::string(DEMCHECK_SCENARIO_DIR) + "/" + name; }
+std::string scenario_path(const std::string& name) { return test::bundled_scenario(name); }
 
 // The case of `file` with this model and label, its time step replaced by `dt` (record_every scaled so
 // that the recorded frames keep their spacing where it matters, never below 1).

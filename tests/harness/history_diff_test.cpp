@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "demcheck/harness/history.h"
+#include "support/rows.h"
 
 namespace demcheck {
 namespace {
@@ -17,22 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-Row make_row(std::string test, std::string label, std::string metric, double value, double tol,
-             std::string status) {
-  Row r;
-  r.test = std::move(test);
-  r.case_label = std::move(label);
-  r.model = "hertz";
-  r.code = "lammps";
-  r.metric = std::move(metric);
-  r.value = value;
-  r.expected = value;
-  r.reference = "analytic";
-  r.tol = tol;
-  r.tol_kind = std::isfinite(tol) ? "abs" : "";
-  r.status = std::move(status);
-  return r;
-}
+using test::make_row;
 
 // Stores both runs in a fresh database and diffs what comes back, as `demcheck diff` will.
 RunDiff diff_stored(const std::vector<Row>& a, const std::vector<Row>& b) {
@@ -59,13 +45,13 @@ struct Planted {
 
 Planted planted() {
   Planted p;
-  p.a = {make_row("rolling", "v0=1", "distance", 2.5484, 1e-3, "pass"),    // moves beyond tol
-         make_row("sliding", "v0=5", "distance", 1.0, 1e-3, "pass"),       // newly fails
-         make_row("stack", "n=3", "height", 1.5, 1e-3, "fail"),            // gets fixed
-         make_row("spinning", "w0=10", "angle", 1.0, 1e-3, "pass"),        // vanishes
-         make_row("normal_impact", "e=0.50", "e_out", 0.5, 1e-3, "pass"),  // the same
-         make_row("normal_impact", "e=0.50", "t_contact", 3e-4, nan, "info"),
-         make_row("cohesion", "g=1", "pull_off", 1.0, 1e-3, "pass")};  // moves within tol
+  p.a = {make_row("rolling", "v0=1", "distance", 2.5484).code("lammps").tol(1e-3).status("pass"),    // moves beyond tol
+         make_row("sliding", "v0=5", "distance", 1.0).code("lammps").tol(1e-3).status("pass"),       // newly fails
+         make_row("stack", "n=3", "height", 1.5).code("lammps").tol(1e-3).status("fail"),            // gets fixed
+         make_row("spinning", "w0=10", "angle", 1.0).code("lammps").tol(1e-3).status("pass"),        // vanishes
+         make_row("normal_impact", "e=0.50", "e_out", 0.5).code("lammps").tol(1e-3).status("pass"),  // the same
+         make_row("normal_impact", "e=0.50", "t_contact", 3e-4).code("lammps").tol(nan).status("info"),
+         make_row("cohesion", "g=1", "pull_off", 1.0).code("lammps").tol(1e-3).status("pass")};  // moves within tol
   p.b = p.a;
   p.b[0].value = 2.5516;
   p.b[1].value = 1.5;
@@ -75,7 +61,7 @@ Planted planted() {
   p.b[2].status = "pass";
   p.b[6].value = 1.0005;
   p.b.erase(p.b.begin() + 3);
-  p.b.push_back(make_row("twisting", "w0=1", "torque", 1.0, 1e-3, "pass"));  // appears
+  p.b.push_back(make_row("twisting", "w0=1", "torque", 1.0).code("lammps").tol(1e-3).status("pass"));  // appears
   return p;
 }
 
@@ -143,7 +129,7 @@ TEST(HistoryDiff, AChangedInfoRowIsNotARegression) {
 }
 
 TEST(HistoryDiff, RelativeToleranceScalesWithExpectedThenValueA) {
-  Row a = make_row("t", "c", "m", 10.0, 1e-2, "pass");
+  Row a = make_row("t", "c", "m", 10.0).code("lammps").tol(1e-2).status("pass");
   a.tol_kind = "rel";
   Row b = a;
   b.value = 10.05;  // |change| 0.05 <= 0.01 * |10|
@@ -162,7 +148,7 @@ TEST(HistoryDiff, RelativeToleranceScalesWithExpectedThenValueA) {
 }
 
 TEST(HistoryDiff, ToleranceOfBThenOfA) {
-  Row a = make_row("t", "c", "m", 1.0, 1e-3, "pass");
+  Row a = make_row("t", "c", "m", 1.0).code("lammps").tol(1e-3).status("pass");
   Row b = a;
   b.value = 1.05;
   b.tol = 0.1;  // B loosened the tolerance: B's applies
@@ -176,7 +162,7 @@ TEST(HistoryDiff, ToleranceOfBThenOfA) {
 }
 
 TEST(HistoryDiff, NaNOnOneSideMovesAndOnBothDoesNot) {
-  Row a = make_row("t", "c", "m", 1.0, 1e-3, "expected_divergence");
+  Row a = make_row("t", "c", "m", 1.0).code("lammps").tol(1e-3).status("expected_divergence");
   Row b = a;
   b.value = nan;
   RunDiff d = diff_runs({a}, {b});
@@ -187,7 +173,7 @@ TEST(HistoryDiff, NaNOnOneSideMovesAndOnBothDoesNot) {
 }
 
 TEST(HistoryDiff, RepeatedKeysMatchInOrder) {
-  const Row first = make_row("t", "c", "m", 1.0, 1e-3, "pass");
+  const Row first = make_row("t", "c", "m", 1.0).code("lammps").tol(1e-3).status("pass");
   Row second = first;
   second.value = 2.0;
   Row third = first;
@@ -203,7 +189,7 @@ TEST(HistoryDiff, RepeatedKeysMatchInOrder) {
 }
 
 TEST(HistoryDiff, LostGainedVanishedAndNewFailingRows) {
-  const Row pass = make_row("t", "c", "m", 1.0, 1e-3, "pass");
+  const Row pass = make_row("t", "c", "m", 1.0).code("lammps").tol(1e-3).status("pass");
   Row unavailable = pass;
   unavailable.value = nan;
   unavailable.status = "unavailable";
@@ -217,7 +203,7 @@ TEST(HistoryDiff, LostGainedVanishedAndNewFailingRows) {
   EXPECT_EQ(d.gained.size(), 1u);
   EXPECT_FALSE(d.regression());
 
-  const Row info = make_row("t", "c", "other", 1.0, nan, "info");
+  const Row info = make_row("t", "c", "other", 1.0).code("lammps").tol(nan).status("info");
   EXPECT_FALSE(diff_runs({info}, {}).regression());  // a vanished info row
   EXPECT_TRUE(diff_runs({pass}, {}).regression());   // a vanished passing row
 

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "demcheck/harness/history.h"
+#include "support/rows.h"
 
 namespace demcheck {
 namespace {
@@ -51,23 +52,12 @@ class TempDb {
   std::string path_;
 };
 
-Row make_row(std::string test, std::string label, std::string metric, double value, double tol,
-             std::string status) {
-  Row r;
-  r.test = std::move(test);
-  r.case_label = std::move(label);
-  r.model = "hertz";
-  r.code = "lammps";
-  r.metric = std::move(metric);
-  r.value = value;
-  r.expected = 1.0;
-  r.reference = "analytic";
-  r.abs_err = value - 1.0;
-  r.rel_err = value - 1.0;
-  r.tol = tol;
-  r.tol_kind = std::isfinite(tol) ? "abs" : "";
-  r.status = std::move(status);
-  return r;
+// A LAMMPS row measured against 1.0, its errors filled in.
+test::RowBuilder measured_row(std::string test, std::string label, std::string metric, double value) {
+  return test::make_row(std::move(test), std::move(label), std::move(metric), value)
+      .code("lammps")
+      .expected(1.0)
+      .errors();
 }
 
 RunInfo make_info(const std::string& kind, const std::string& host) {
@@ -85,7 +75,7 @@ std::vector<Row> many_rows(size_t n, const std::string& tag) {
   std::vector<Row> rows;
   rows.reserve(n);
   for (size_t i = 0; i < n; ++i) {
-    Row r = make_row("stack", "n=" + std::to_string(i), "height", 1.0 + 1e-9 * i, 1e-6, "pass");
+    Row r = measured_row("stack", "n=" + std::to_string(i), "height", 1.0 + 1e-9 * i).tol(1e-6).status("pass");
     r.note = tag;
     rows.push_back(std::move(r));
   }
@@ -162,15 +152,15 @@ TEST(HistoryDb, RoundTripsRunInfoRowsAndFiles) {
   info.codes.push_back({"yade", "", "", "YADE", "yade is not installed", 0.0});
 
   std::vector<Row> rows;
-  rows.push_back(make_row("rolling", "v0=1", "distance", 2.5484, 1e-3, "pass"));
-  Row missing = make_row("rolling", "v0=1", "distance", nan, nan, "unavailable");
+  rows.push_back(measured_row("rolling", "v0=1", "distance", 2.5484).tol(1e-3).status("pass"));
+  Row missing = measured_row("rolling", "v0=1", "distance", nan).tol(nan).status("unavailable");
   missing.expected = nan;
   missing.abs_err = nan;
   missing.rel_err = nan;
   missing.code = "yade";
   missing.note = "yade is not installed";
   rows.push_back(missing);
-  Row odd = make_row("stack", "e=0.50", "height", inf, 0.01, "fail");
+  Row odd = measured_row("stack", "e=0.50", "height", inf).tol(0.01).status("fail");
   odd.variant = "naive";
   odd.tol_kind = "rel";
   odd.abs_err = -inf;
@@ -218,8 +208,10 @@ TEST(HistoryDb, ListsRunsOldestFirstWithCounts) {
   HistoryDb db(temp.path());
   EXPECT_TRUE(db.list_runs().empty());
   std::vector<Row> rows = {
-      make_row("a", "1", "m", 1.0, 1e-3, "pass"), make_row("a", "2", "m", 2.0, 1e-3, "fail"),
-      make_row("a", "3", "m", 3.0, nan, "info"), make_row("a", "4", "m", 4.0, 1e-3, "pass")};
+      measured_row("a", "1", "m", 1.0).tol(1e-3).status("pass"),
+      measured_row("a", "2", "m", 2.0).tol(1e-3).status("fail"),
+      measured_row("a", "3", "m", 3.0).tol(nan).status("info"),
+      measured_row("a", "4", "m", 4.0).tol(1e-3).status("pass")};
   long first = db.store_run(make_info("verify", "first"), rows, {});
   long second = db.store_run(make_info("nightly", "second"), {}, {});
   long third = db.store_run(make_info("nightly", "third"), {rows[0]}, {});

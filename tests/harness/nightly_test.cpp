@@ -13,6 +13,7 @@
 #include "demcheck/harness/progress.h"
 #include "demcheck/harness/report_data.h"
 #include "demcheck/harness/scenario.h"
+#include "support/scenarios.h"
 
 namespace {
 
@@ -20,42 +21,21 @@ using namespace demcheck;
 namespace fs = std::filesystem;
 
 // A head-on Hooke impact on a plate, e = 0.5, with an e sweep and a nightly range.
-constexpr const char* kSwept = R"([test]
-name = "normal_impact"
-
-[run]
-models = ["hooke"]
-dt = 2e-5
-duration = 0.05
-record_every = 5
-
-[materials.bead]
-young = 0.5e6
-poisson = 0.3
-restitution = 0.5
-
-[bodies.ball]
-shape = "sphere"
-material = "bead"
-radius = 0.5
-mass = 1.0
-position = [0, 0, 0.505]
-velocity = [0, 0, -1]
-
-[bodies.floor]
-shape = "plate"
-material = "bead"
-position = [0, 0, 0]
-normal = [0, 0, 1]
-
-[sweep]
-name = "e"
-target = "materials.bead.restitution"
-values = [0.3, 0.5]
-nightly_ranges = [ { from = 0.4, to = 0.41, step = 0.005 } ]
-digits = 1
-nightly_digits = 3
-)";
+std::string swept() {
+  return test::ScenarioText(test::kSphereOnPlate)
+      .set("run.models", "[\"hooke\"]")
+      .set("run.dt", "2e-5")
+      .set("run.duration", "0.05")
+      .add("run.record_every", "5")
+      .set("bodies.ball.position", "[0, 0, 0.505]")
+      .append("\n[sweep]\n"
+              "name = \"e\"\n"
+              "target = \"materials.bead.restitution\"\n"
+              "values = [0.3, 0.5]\n"
+              "nightly_ranges = [ { from = 0.4, to = 0.41, step = 0.005 } ]\n"
+              "digits = 1\n"
+              "nightly_digits = 3\n");
+}
 
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -65,12 +45,12 @@ std::string read(const fs::path& p) {
 }
 
 TEST(NightlySweep, NightlyRangesOnlyInTheNightlyRunWithTheirDigits) {
-  const Scenario plain = parse_scenario(kSwept, "swept.toml");
+  const Scenario plain = parse_scenario(swept(), "swept.toml");
   ASSERT_EQ(plain.cases.size(), 2u);
   EXPECT_EQ(plain.cases[0].label, "e=0.3");
   ScenarioOptions nightly;
   nightly.nightly = true;
-  const Scenario extended = parse_scenario(kSwept, "swept.toml", nightly);
+  const Scenario extended = parse_scenario(swept(), "swept.toml", nightly);
   ASSERT_EQ(extended.cases.size(), 5u);  // 0.3, 0.4, 0.405, 0.41, 0.5
   EXPECT_EQ(extended.cases[0].label, "e=0.300");
   EXPECT_EQ(extended.cases[2].label, "e=0.405");
@@ -78,9 +58,7 @@ TEST(NightlySweep, NightlyRangesOnlyInTheNightlyRunWithTheirDigits) {
 }
 
 TEST(NightlySweep, BadNightlyRangeIsAnErrorEvenOutsideTheNightlyRun) {
-  std::string text = kSwept;
-  const std::string from = "step = 0.005";
-  text.replace(text.find(from), from.size(), "step = -1");
+  const std::string text = test::ScenarioText(swept()).replace("step = 0.005", "step = -1");
   try {
     parse_scenario(text, "bad.toml");
     FAIL() << "no error";
@@ -93,7 +71,7 @@ TEST(NightlySweep, BadNightlyRangeIsAnErrorEvenOutsideTheNightlyRun) {
 // frames of fixed times) at about second order. Bounds wide enough for round-off, tight enough to
 // catch a dt that is not actually refined (order 0 or NaN).
 TEST(DtSweep, ObservedOrderOfTheImpactIsFirstOrderOrBetter) {
-  const Scenario s = parse_scenario(kSwept, "swept.toml");
+  const Scenario s = parse_scenario(swept(), "swept.toml");
   const std::vector<Row> rows = dt_sweep_rows({s}, 2);
   const Row* order_e = nullptr;
   int at_dt = 0;
@@ -132,7 +110,7 @@ TEST(Progress, LineCountsCasesPerCodeAndEstimatesWhatIsLeft) {
 }
 
 TEST(ReportData, KeptTrajectoryIsThinnedKeepingFirstAndLastFrames) {
-  Scenario s = parse_scenario(kSwept, "swept.toml");
+  Scenario s = parse_scenario(swept(), "swept.toml");
   s.test = "rolling";  // a test whose trajectories the report keeps
   for (Case& c : s.cases) c.kind = TestKind::rolling;
   std::vector<std::vector<CodeResults>> matrix(1, std::vector<CodeResults>(1));

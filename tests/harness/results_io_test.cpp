@@ -8,27 +8,14 @@
 #include <sstream>
 
 #include "demcheck/harness/results_io.h"
+#include "support/rows.h"
 
 namespace demcheck {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-Row make_row(std::string test, std::string label, std::string metric, double value, double expected,
-             double tol, std::string tol_kind) {
-  Row r;
-  r.test = std::move(test);
-  r.case_label = std::move(label);
-  r.model = "hertz";
-  r.code = "solver";
-  r.metric = std::move(metric);
-  r.value = value;
-  r.expected = expected;
-  r.reference = "analytic";
-  r.tol = tol;
-  r.tol_kind = std::move(tol_kind);
-  return r;
-}
+using test::make_row;
 
 // A fresh file path under the test temp directory.
 std::string temp_path(const std::string& name) {
@@ -44,13 +31,13 @@ std::string read_text(const std::string& path) {
 
 TEST(Grade, AbsolutePassAndFail) {
   // |2.5490 - 2.5484| = 6e-4 <= 1e-3: pass; abs_err signed value - expected.
-  Row r = make_row("sliding", "v0=5", "distance", 2.5490, 2.5484, 1e-3, "abs");
+  Row r = make_row("sliding", "v0=5", "distance", 2.5490).expected(2.5484).tol(1e-3, "abs");
   grade(r);
   EXPECT_EQ(r.status, "pass");
   EXPECT_NEAR(r.abs_err, 6e-4, 1e-15);
   EXPECT_NEAR(r.rel_err, 6e-4 / 2.5484, 1e-15);
   // |2.5464 - 2.5484| = 2e-3 > 1e-3: fail, abs_err negative
-  r = make_row("sliding", "v0=5", "distance", 2.5464, 2.5484, 1e-3, "abs");
+  r = make_row("sliding", "v0=5", "distance", 2.5464).expected(2.5484).tol(1e-3, "abs");
   grade(r);
   EXPECT_EQ(r.status, "fail");
   EXPECT_NEAR(r.abs_err, -2e-3, 1e-15);
@@ -58,54 +45,54 @@ TEST(Grade, AbsolutePassAndFail) {
 
 TEST(Grade, RelativePassAndFail) {
   // |3.002 - 3| / 3 = 6.67e-4 <= 1e-3: pass
-  Row r = make_row("oblique_impact", "phi=70", "omega_out", 3.002, 3.0, 1e-3, "rel");
+  Row r = make_row("oblique_impact", "phi=70", "omega_out", 3.002).expected(3.0).tol(1e-3, "rel");
   grade(r);
   EXPECT_EQ(r.status, "pass");
   // |3.004 - 3| / 3 = 1.33e-3 > 1e-3: fail
-  r = make_row("oblique_impact", "phi=70", "omega_out", 3.004, 3.0, 1e-3, "rel");
+  r = make_row("oblique_impact", "phi=70", "omega_out", 3.004).expected(3.0).tol(1e-3, "rel");
   grade(r);
   EXPECT_EQ(r.status, "fail");
   // Negative expected: relative to |expected|
-  r = make_row("cohesion", "g=8", "settled_net_force", -8.004, -8.0, 1e-3, "rel");
+  r = make_row("cohesion", "g=8", "settled_net_force", -8.004).expected(-8.0).tol(1e-3, "rel");
   grade(r);
   EXPECT_EQ(r.status, "pass");
   EXPECT_NEAR(r.rel_err, -5e-4, 1e-15);
 }
 
 TEST(Grade, NaNValueFails) {
-  Row r = make_row("normal_impact", "e=0.5", "e_out", nan, 0.5, 1e-3, "abs");
+  Row r = make_row("normal_impact", "e=0.5", "e_out", nan).expected(0.5).tol(1e-3, "abs");
   grade(r);
   EXPECT_EQ(r.status, "fail");
   EXPECT_TRUE(std::isnan(r.abs_err));
-  r = make_row("normal_impact", "e=0.5", "e_out", 0.5, nan, 1e-3, "rel");
+  r = make_row("normal_impact", "e=0.5", "e_out", 0.5).expected(nan).tol(1e-3, "rel");
   grade(r);
   EXPECT_EQ(r.status, "fail");
 }
 
 TEST(Grade, NaNToleranceIsInfo) {
-  Row r = make_row("normal_impact", "e=0.5", "e_out", 0.47, 0.5, nan, "");
+  Row r = make_row("normal_impact", "e=0.5", "e_out", 0.47).expected(0.5).tol(nan, "");
   grade(r);
   EXPECT_EQ(r.status, "info");
   EXPECT_NEAR(r.abs_err, -0.03, 1e-15);  // errors are still reported
 }
 
 TEST(Grade, RelativeAgainstZero) {
-  Row r = make_row("stack", "n=5", "spin_max", 0.0, 0.0, 1e-9, "rel");
+  Row r = make_row("stack", "n=5", "spin_max", 0.0).expected(0.0).tol(1e-9, "rel");
   grade(r);
   EXPECT_EQ(r.status, "pass");
   EXPECT_EQ(r.rel_err, 0.0);
-  r = make_row("stack", "n=5", "spin_max", 1e-12, 0.0, 1e-9, "rel");
+  r = make_row("stack", "n=5", "spin_max", 1e-12).expected(0.0).tol(1e-9, "rel");
   grade(r);
   EXPECT_EQ(r.status, "fail");
   EXPECT_TRUE(std::isnan(r.rel_err));
-  r = make_row("stack", "n=5", "spin_max", 1e-12, 0.0, 1e-9, "abs");
+  r = make_row("stack", "n=5", "spin_max", 1e-12).expected(0.0).tol(1e-9, "abs");
   grade(r);
   EXPECT_EQ(r.status, "pass");
 }
 
 TEST(Grade, LeavesUnavailableAndFailedAlone) {
   for (const char* status : {"unavailable", "failed"}) {
-    Row r = make_row("rolling", "", "stop_time", nan, 0.5097, 1e-3, "abs");
+    Row r = make_row("rolling", "", "stop_time", nan).expected(0.5097).tol(1e-3, "abs");
     r.status = status;
     r.abs_err = nan;
     grade(r);
@@ -115,12 +102,12 @@ TEST(Grade, LeavesUnavailableAndFailedAlone) {
 }
 
 TEST(Grade, UnknownToleranceKindThrows) {
-  Row r = make_row("rolling", "", "stop_time", 0.5, 0.5097, 1e-3, "percent");
+  Row r = make_row("rolling", "", "stop_time", 0.5).expected(0.5097).tol(1e-3, "percent");
   EXPECT_THROW(grade(r), std::invalid_argument);
 }
 
 TEST(ResultsJson, KeyNamesExactly) {
-  const nlohmann::json j = to_json(make_row("sliding", "v0=5", "distance", 1, 2, 3, "abs"));
+  const nlohmann::json j = to_json(make_row("sliding", "v0=5", "distance", 1).expected(2).tol(3, "abs"));
   const std::vector<std::string> keys = {"test", "case", "model", "code", "metric",
                                          "value", "expected", "reference", "abs_err", "rel_err",
                                          "tol", "tol_kind", "status", "note", "variant"};
@@ -130,10 +117,10 @@ TEST(ResultsJson, KeyNamesExactly) {
 }
 
 TEST(ResultsJson, RoundTripWithNaNAsNull) {
-  Row a = make_row("normal_impact", "e=0.30", "e_out", 0.1 + 0.2, 1.0 / 3.0, 1e-3, "abs");
+  Row a = make_row("normal_impact", "e=0.30", "e_out", 0.1 + 0.2).expected(1.0 / 3.0).tol(1e-3, "abs");
   grade(a);
   a.note = "pipes | and \"quotes\"";
-  Row b = make_row("normal_impact", "e=0.31", "e_out", nan, 0.31, nan, "");
+  Row b = make_row("normal_impact", "e=0.31", "e_out", nan).expected(0.31).tol(nan, "");
   b.abs_err = nan;
   b.rel_err = nan;
   b.status = "unavailable";
@@ -182,10 +169,10 @@ TEST(ResultsJson, MissingKeysReadAsDefaults) {
 
 TEST(ResultsMarkdown, OneSectionPerTestEveryRowOnce) {
   std::vector<Row> rows = {
-      make_row("normal_impact", "e=0.10", "e_out", 0.1001, 0.1, 1e-3, "abs"),
-      make_row("sliding", "v0=5", "distance", 2.5, 2.5484, 1e-3, "abs"),
-      make_row("normal_impact", "e=0.20", "e_out", 0.2001, 0.2, nan, ""),
-      make_row("oblique_impact", "phi=70", "omega_out", 3.0001, 3.0, 1e-3, "rel"),
+      make_row("normal_impact", "e=0.10", "e_out", 0.1001).expected(0.1).tol(1e-3, "abs"),
+      make_row("sliding", "v0=5", "distance", 2.5).expected(2.5484).tol(1e-3, "abs"),
+      make_row("normal_impact", "e=0.20", "e_out", 0.2001).expected(0.2).tol(nan, ""),
+      make_row("oblique_impact", "phi=70", "omega_out", 3.0001).expected(3.0).tol(1e-3, "rel"),
   };
   for (auto& r : rows) grade(r);
   rows[1].note = "a | b";

@@ -7,54 +7,17 @@
 #include <string>
 
 #include "demcheck/harness/scenario.h"
+#include "support/scenarios.h"
 
 namespace demcheck {
 namespace {
 
-// Lines: 1 [test], 5 [run], 10 [stop], 14 [materials.glass], 19 [bodies.floor], 25 [cloud],
-// 26 count, 27 material, 31 radius_cutoff, 33 hi.
-constexpr std::string_view kBed = R"([test]
-name = "settling"
-case = "bed"
+// The bed of 40 beads (its line numbers: support/scenarios.h).
+constexpr std::string_view kBed = test::kSettlingBed;
 
-[run]
-models = ["hertz"]
-dt = 1e-6
-duration = 0.5
-
-[stop]
-kinetic_energy = 1e-9
-min_time = 0.01
-
-[materials.glass]
-young = 70e6
-poisson = 0.24
-restitution = 0.97
-
-[bodies.floor]
-shape = "plate"
-material = "glass"
-position = [0, 0, 0]
-normal = [0, 0, 1]
-
-[cloud]
-count = 40
-material = "glass"
-density = 2500
-mean_radius = 0.5e-3
-radius_std = 0.05e-3
-radius_cutoff = 0.1e-3
-lo = [0, 0, 0]
-hi = [4e-3, 4e-3, 8e-3]
-seed = 7
-)";
-
+// kBed with one exact text replaced (the text must occur exactly once).
 std::string edited(std::string_view from, std::string_view to) {
-  std::string text(kBed);
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
+  return test::ScenarioText(kBed).replace(from, to).str();
 }
 
 std::string error_of(const std::string& text) {

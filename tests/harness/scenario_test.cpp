@@ -3,6 +3,7 @@
 #include "demcheck/harness/scenario.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -11,52 +12,26 @@
 #include <sstream>
 #include <string>
 
+#include "support/paths.h"
+#include "support/scenarios.h"
+
 namespace demcheck {
 namespace {
 
-const std::string kDataDir = DEMCHECK_TEST_DATA;
+const std::string kDataDir = test::test_data_dir();
 const std::string kFullExample = kDataDir + "/scenarios/full.toml";
 
-// The smallest valid file. Lines: 1 [test], 4 [run], 6 dt, 9 [materials.bead], 12 restitution,
-// 14 [bodies.ball], 17 radius, 18 mass, 19 position, 20 velocity, 22 [bodies.floor], 26 normal.
-constexpr std::string_view kMinimal = R"([test]
-name = "normal_impact"
+using test::ScenarioText;
 
-[run]
-models = ["hooke", "hertz"]
-dt = 1e-5
-duration = 0.1
+// The smallest valid file (its line numbers: support/scenarios.h).
+constexpr std::string_view kMinimal = test::kSphereOnPlate;
 
-[materials.bead]
-young = 0.5e6
-poisson = 0.3
-restitution = 0.5
-
-[bodies.ball]
-shape = "sphere"
-material = "bead"
-radius = 0.5
-mass = 1.0
-position = [0, 0, 0.6]
-velocity = [0, 0, -1]
-
-[bodies.floor]
-shape = "plate"
-material = "bead"
-position = [0, 0, 0]
-normal = [0, 0, 1]
-)";
-
-// kMinimal with one exact text replaced (the text must occur exactly once).
-std::string edited(std::string_view from, std::string_view to, std::string text = std::string(kMinimal)) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "not in the document: " << from;
-  EXPECT_EQ(text.find(from, at + 1), std::string::npos) << "ambiguous: " << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
+// kMinimal (or `text`) with one exact text replaced (the text must occur exactly once).
+std::string edited(std::string_view from, std::string_view to, std::string_view text = kMinimal) {
+  return ScenarioText(text).replace(from, to).str();
 }
 
-std::string with_appended(std::string_view extra) { return std::string(kMinimal) + std::string(extra); }
+std::string with_appended(std::string_view extra) { return ScenarioText(kMinimal).append(extra).str(); }
 
 // The ScenarioError message of parsing `text` as "bad.toml", or "no error".
 std::string error_of(const std::string& text) {
@@ -407,11 +382,10 @@ TEST(ScenarioDocs, FullExampleParses) {
   EXPECT_EQ(s.cases.back().label, "e=1.00");
 }
 
-#ifdef DEMCHECK_SCENARIO_DIR
 // Every scenario shipped in harness/scenarios/ is a valid file.
 TEST(ScenarioShipped, AllParse) {
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(DEMCHECK_SCENARIO_DIR)) {
+  for (const auto& entry : std::filesystem::directory_iterator(test::bundled_scenario_dir())) {
     if (entry.path().extension() != ".toml") continue;
     SCOPED_TRACE(entry.path().string());
     EXPECT_NO_THROW({
@@ -422,7 +396,6 @@ TEST(ScenarioShipped, AllParse) {
   }
   EXPECT_GT(files, 0);
 }
-#endif
 
 // ---------------------------------------------------------------- bad input, one class at a time
 
@@ -692,7 +665,10 @@ TEST(ScenarioErrors, ModelsBodiesAndTolerancesRules) {
 }
 
 TEST(ScenarioErrors, FileNamesInMessages) {
-  const std::string bad = kDataDir + "/scenarios/bad_radius.toml";
+  const std::string bad = (std::filesystem::path(testing::TempDir()) /
+                           ("demcheck_scenario_bad_radius_" + std::to_string(::getpid()) + ".toml"))
+                              .string();
+  std::ofstream(bad) << ScenarioText(kMinimal).set("bodies.ball.radius", "-0.5").str();
   try {
     load_scenario(bad);
     FAIL() << "no error";
@@ -706,6 +682,7 @@ TEST(ScenarioErrors, FileNamesInMessages) {
     EXPECT_EQ(std::string(e.what()),
               kDataDir + "/scenarios/no_such_file.toml: cannot read the scenario file: No such file or directory");
   }
+  std::filesystem::remove(bad);
 }
 
 }  // namespace

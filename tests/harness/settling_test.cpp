@@ -11,6 +11,7 @@
 #include "demcheck/harness/observables.h"
 #include "demcheck/harness/runner.h"
 #include "demcheck/harness/scenario.h"
+#include "support/scenarios.h"
 
 namespace demcheck {
 namespace {
@@ -95,71 +96,32 @@ TEST(SettlingObservables, HandBuiltFrames) {
   EXPECT_EQ(out.notes.at("container_load_ratio"), "never settled: no hold window");
 }
 
-// 30 glass beads (SPEC 8 material) poured into a 3 x 3 mm box.
-constexpr std::string_view kSmallBed = R"([test]
-name = "settling"
-
-[run]
-models = ["hertz"]
-dt = 1e-6
-duration = 0.3
-record_every = 500
-
-[stop]
-kinetic_energy = 1e-11
-min_time = 0.01
-check_every = 500
-hold_time = 0.02
-
-[gravity]
-magnitude = 9.81
-
-[materials.glass]
-young = 70e6
-poisson = 0.24
-restitution = 0.97
-friction = 0.16
-rolling_friction = 0.09
-
-[bodies.floor]
-shape = "plate"
-material = "glass"
-position = [0, 0, 0]
-normal = [0, 0, 1]
-[bodies.x0]
-shape = "plate"
-material = "glass"
-position = [0, 0, 0]
-normal = [1, 0, 0]
-[bodies.x1]
-shape = "plate"
-material = "glass"
-position = [3e-3, 0, 0]
-normal = [-1, 0, 0]
-[bodies.y0]
-shape = "plate"
-material = "glass"
-position = [0, 0, 0]
-normal = [0, 1, 0]
-[bodies.y1]
-shape = "plate"
-material = "glass"
-position = [0, 3e-3, 0]
-normal = [0, -1, 0]
-
-[cloud]
-count = 30
-material = "glass"
-density = 2500
-mean_radius = 0.5e-3
-radius_std = 0.05e-3
-radius_cutoff = 0.1e-3
-lo = [0, 0, 0]
-hi = [3e-3, 3e-3, 9e-3]
-)";
+// 30 glass beads (the settling test's material: friction and rolling friction too) poured into a
+// 3 x 3 mm box of five plates, under gravity, recorded every 500 steps and held for 0.02 s once at rest.
+std::string small_bed() {
+  return test::ScenarioText(test::kSettlingBed)
+      .remove("test.case")
+      .set("run.duration", "0.3")
+      .add("run.record_every", "500")
+      .set("stop.kinetic_energy", "1e-11")
+      .add("stop.check_every", "500")
+      .add("stop.hold_time", "0.02")
+      .replace("[materials.glass]", "[gravity]\nmagnitude = 9.81\n\n[materials.glass]")
+      .add("materials.glass.friction", "0.16")
+      .add("materials.glass.rolling_friction", "0.09")
+      .replace("normal = [0, 0, 1]\n",
+               "normal = [0, 0, 1]\n"
+               "[bodies.x0]\nshape = \"plate\"\nmaterial = \"glass\"\nposition = [0, 0, 0]\nnormal = [1, 0, 0]\n"
+               "[bodies.x1]\nshape = \"plate\"\nmaterial = \"glass\"\nposition = [3e-3, 0, 0]\nnormal = [-1, 0, 0]\n"
+               "[bodies.y0]\nshape = \"plate\"\nmaterial = \"glass\"\nposition = [0, 0, 0]\nnormal = [0, 1, 0]\n"
+               "[bodies.y1]\nshape = \"plate\"\nmaterial = \"glass\"\nposition = [0, 3e-3, 0]\nnormal = [0, -1, 0]\n")
+      .set("cloud.count", "30")
+      .set("cloud.hi", "[3e-3, 3e-3, 9e-3]")
+      .remove("cloud.seed");
+}
 
 TEST(SettlingBed, SettlesStopsEarlyAndTheBoxCarriesItsWeight) {
-  const Case c = parse_scenario(kSmallBed, "small_bed.toml").cases.at(0);
+  const Case c = parse_scenario(small_bed(), "small_bed.toml").cases.at(0);
   const RunOutput one = run_solver(c);  // a settling test runs through the many-body path
   ASSERT_EQ(one.status, "ok") << one.log;
   EXPECT_TRUE(one.warnings.empty()) << one.warnings.front();

@@ -15,6 +15,7 @@
 #include "demcheck/bullet/world.h"
 #include "demcheck/harness/observables.h"
 #include "demcheck/harness/scenario.h"
+#include "support/paths.h"
 
 namespace demcheck::bullet {
 namespace {
@@ -22,7 +23,7 @@ namespace {
 constexpr double g = 9.81;
 
 Case scenario_case(const std::string& file, const std::string& label, NormalModel model = NormalModel::hertz) {
-  const Scenario s = load_scenario(std::string(DEMCHECK_SCENARIO_DIR) + "/" + file);
+  const Scenario s = test::load_bundled(file);
   for (const Case& c : s.cases)
     if (c.label == label && c.model == model) return c;
   ADD_FAILURE() << "no case " << label << " in " << file;

@@ -15,6 +15,7 @@
 
 #include "demcheck/chrono/chrono.h"
 #include "demcheck/harness/scenario.h"
+#include "support/paths.h"
 
 namespace demcheck::chrono {
 namespace {
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 
 std::vector<Scenario> bundled_scenarios() {
   std::vector<std::string> paths;
-  for (const auto& entry : fs::directory_iterator(DEMCHECK_SCENARIO_DIR))
+  for (const auto& entry : fs::directory_iterator(test::bundled_scenario_dir()))
     if (entry.path().extension() == ".toml") paths.push_back(entry.path().string());
   std::sort(paths.begin(), paths.end());
   std::vector<Scenario> scenarios;
@@ -32,7 +33,7 @@ std::vector<Scenario> bundled_scenarios() {
 }
 
 const std::vector<RecordedCase>& recorded() {
-  static const std::vector<RecordedCase> cases = load_recorded(DEMCHECK_CHRONO_DATA, bundled_scenarios());
+  static const std::vector<RecordedCase> cases = load_recorded(test::chrono_data_dir(), bundled_scenarios());
   return cases;
 }
 
@@ -227,7 +228,7 @@ std::string dump(const std::vector<RecordedCase>& cases) {
 }
 
 TEST(ChronoRecorded, GoldenDump) {
-  const std::string path = std::string(DEMCHECK_TEST_DATA) + "/chrono/recorded.txt";
+  const std::string path = test::test_data_dir() + "/chrono/recorded.txt";
   const std::string text = dump(recorded());
   const char* regenerate = std::getenv("DEMCHECK_REGENERATE_GOLDEN");
   if (regenerate != nullptr && std::string(regenerate) == "1") {

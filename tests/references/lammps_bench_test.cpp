@@ -1,20 +1,20 @@
 // The LAMMPS side of the many-sphere throughput benchmark: the deck carries the workaround mapping's
-// coefficients, the data file the spheres, failures are reported with fake `lmp` binaries, and the
-// real `lmp` (serial and on 2 MPI ranks) runs a 2x2x2 lattice of glass beads.
+// coefficients, the data file the spheres, and failures are reported with fake `lmp` binaries. The
+// real `lmp`: lammps_bench_run_test.cpp.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <sstream>
 
 #include "../../references/lammps/src/mapping.h"
 #include "demcheck/core/subprocess.h"
 #include "demcheck/lammps/bench.h"
+#include "support/glass_lattice.h"
+#include "support/scratch.h"
 
 namespace demcheck::lammps {
 namespace {
@@ -22,43 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kLatticeSpacingPerDiameter = 0.999;  // neighbours overlap by 1e-3 d
-constexpr double kWallGapPerDiameter = 0.01;          // the walls stand this far off the outer spheres
 
-// Glass beads (the benchmark's material): d = 1 mm, rho = 2500 kg/m^3, E = 70 MPa, nu = 0.24,
-// e = 0.97, mu = 0.16, mu_r = 0.09.
-Material glass() {
-  Material m;
-  m.name = "glass";
-  m.young = 70e6;
-  m.poisson = 0.24;
-  m.restitution = 0.97;
-  m.friction = 0.16;
-  m.rolling_friction = 0.09;
-  return m;
-}
-
-// nx x ny x nz glass beads on a cubic lattice at spacing 0.999 d, in a box just larger than it,
-// under g = 9.81 m/s^2 along -z.
-ManySpheres lattice(int nx, int ny, int nz, long steps, int thermo_every) {
-  ManySpheres m;
-  m.radius = 0.5e-3;
-  m.density = 2500.0;
-  m.material = glass();
-  m.model = NormalModel::hertz;
-  m.gravity = Vec3(0.0, 0.0, -9.81);
-  m.dt = 1e-6;
-  m.steps = steps;
-  m.thermo_every = thermo_every;
-  const double d = 2.0 * m.radius, spacing = kLatticeSpacingPerDiameter * d, gap = kWallGapPerDiameter * d;
-  const Vec3 first = Vec3::Constant(m.radius + gap);
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) m.positions.push_back(first + spacing * Vec3(i, j, k));
-  m.box_lo = Vec3::Zero();
-  m.box_hi = first + spacing * Vec3(nx - 1, ny - 1, nz - 1) + Vec3::Constant(m.radius + gap);
-  return m;
-}
+using test::glass_lattice;
 
 // The same contacts built by hand: two equal glass spheres and a plate.
 Case two_spheres_and_plate(const ManySpheres& m) {
@@ -78,33 +43,13 @@ Case two_spheres_and_plate(const ManySpheres& m) {
   return c;
 }
 
-void write_text(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary) << text;
-}
+fs::path temp_dir(const std::string& name) { return test::scratch_dir("lammps-bench-test", name); }
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("demcheck-lammps-bench-test-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-// Sets an environment variable for the scope of a test.
-struct EnvOverride {
-  EnvOverride(const char* name, const std::string& value) : name_(name) { ::setenv(name, value.c_str(), 1); }
-  ~EnvOverride() { ::unsetenv(name_); }
-  const char* name_;
-};
+using EnvOverride = test::ScopedEnvironment;
 
 fs::path fake_program(const fs::path& dir, const std::string& body) {
-  const fs::path p = dir / "fake-lmp";
-  write_text(p, "#!/bin/sh\n" + body + "\n");
-  fs::permissions(p, fs::perms::owner_all);
-  return p;
+  return test::fake_program(dir, "fake-lmp", body);
 }
-
-bool real_lmp_available() { return std::getenv("DEMCHECK_LMP") == nullptr && !find_in_path("lmp").empty(); }
 
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
@@ -113,7 +58,7 @@ std::size_t count(const std::string& text, const std::string& what) {
 }
 
 TEST(LammpsBenchDeck, CarriesTheMappedPairAndWallCoefficients) {
-  const ManySpheres m = lattice(2, 2, 2, 200, 50);
+  const ManySpheres m = glass_lattice(2, 2, 2, 200, 50);
   const std::string deck = make_many_spheres_deck(m);
   const Case c = two_spheres_and_plate(m);
   const std::string pair = detail::contact_coefficients(c, c.bodies[0], c.bodies[1], false, Mapping::workaround);
@@ -136,23 +81,23 @@ TEST(LammpsBenchDeck, CarriesTheMappedPairAndWallCoefficients) {
 }
 
 TEST(LammpsBenchDeck, RejectsWhatItCannotMap) {
-  ManySpheres m = lattice(2, 2, 2, 10, 5);
+  ManySpheres m = glass_lattice(2, 2, 2, 10, 5);
   m.material.spinning_friction = 0.01;  // twisting between spheres: contact_coefficients has no mapping
   EXPECT_THROW(make_many_spheres_deck(m), std::invalid_argument);
-  m = lattice(2, 2, 2, 10, 5);
+  m = glass_lattice(2, 2, 2, 10, 5);
   m.positions.push_back(m.box_hi + Vec3::Constant(1e-3));
   EXPECT_THROW(make_many_spheres_data(m), std::invalid_argument);
-  m = lattice(2, 2, 2, 10, 5);
+  m = glass_lattice(2, 2, 2, 10, 5);
   m.model = NormalModel::flores;
   EXPECT_THROW(make_many_spheres_deck(m), std::invalid_argument);
   // No gravity: no gravity fix (a zero vector has no direction).
-  m = lattice(2, 2, 2, 10, 5);
+  m = glass_lattice(2, 2, 2, 10, 5);
   m.gravity = Vec3::Zero();
   EXPECT_EQ(make_many_spheres_deck(m).find("gravity"), std::string::npos);
 }
 
 TEST(LammpsBenchData, OneLinePerSphereWithDiameterAndDensity) {
-  const ManySpheres m = lattice(2, 2, 2, 200, 50);
+  const ManySpheres m = glass_lattice(2, 2, 2, 200, 50);
   std::istringstream in(make_many_spheres_data(m));
   std::string line;
   bool in_atoms = false;
@@ -212,14 +157,14 @@ TEST(LammpsBenchLog, ParsesRowsAndLoopTimeAndNamesTheBadLine) {
 TEST(LammpsBenchRun, MissingProgramsAreUnavailable) {
   {
     EnvOverride lmp("DEMCHECK_LMP", "demcheck-no-such-lmp-binary");
-    const BenchRun run = run_many_spheres(lattice(2, 2, 2, 10, 5), 1, temp_dir("missing").string(), 10.0);
+    const BenchRun run = run_many_spheres(glass_lattice(2, 2, 2, 10, 5), 1, temp_dir("missing").string(), 10.0);
     EXPECT_EQ(run.status, "unavailable");
     EXPECT_EQ(run.log, "demcheck-no-such-lmp-binary not found in PATH");
   }
   const fs::path dir = temp_dir("missing-mpirun");
   EnvOverride lmp("DEMCHECK_LMP", fake_program(dir, "exit 0").string());
   EnvOverride mpirun("DEMCHECK_MPIRUN", "demcheck-no-such-mpirun");
-  const BenchRun run = run_many_spheres(lattice(2, 2, 2, 10, 5), 2, (dir / "work").string(), 10.0);
+  const BenchRun run = run_many_spheres(glass_lattice(2, 2, 2, 10, 5), 2, (dir / "work").string(), 10.0);
   EXPECT_EQ(run.status, "unavailable");
   EXPECT_EQ(run.log, "demcheck-no-such-mpirun not found in PATH");
 }
@@ -227,7 +172,7 @@ TEST(LammpsBenchRun, MissingProgramsAreUnavailable) {
 TEST(LammpsBenchRun, NonZeroExitFailsNamingTheDeck) {
   const fs::path dir = temp_dir("exit1");
   EnvOverride lmp("DEMCHECK_LMP", fake_program(dir, "echo 'ERROR: broken (fake)'; exit 1").string());
-  const BenchRun run = run_many_spheres(lattice(2, 2, 2, 10, 5), 1, (dir / "work").string(), 10.0);
+  const BenchRun run = run_many_spheres(glass_lattice(2, 2, 2, 10, 5), 1, (dir / "work").string(), 10.0);
   EXPECT_EQ(run.status, "failed");
   EXPECT_NE(run.log.find("exited with code 1"), std::string::npos) << run.log;
   EXPECT_NE(run.log.find("ERROR: broken (fake)"), std::string::npos) << run.log;
@@ -243,69 +188,9 @@ TEST(LammpsBenchRun, LogOfAnotherRunFails) {
                                                     "0 8 0 0 3\\n5 8 1 1 3\\nLoop time of 0.1 on 1 procs for 5 "
                                                     "steps with 8 atoms\\n' > log.lammps")
                                          .string());
-  const BenchRun run = run_many_spheres(lattice(2, 2, 2, 10, 5), 1, (dir / "work").string(), 10.0);
+  const BenchRun run = run_many_spheres(glass_lattice(2, 2, 2, 10, 5), 1, (dir / "work").string(), 10.0);
   EXPECT_EQ(run.status, "failed");
   EXPECT_NE(run.log.find("ran 5 steps"), std::string::npos) << run.log;
-}
-
-// 8 glass beads on a 2x2x2 lattice at 0.999 d: 12 edges in contact, 24 / 8 = 3 contacts each at
-// step 0 (face diagonals are 1.41 d apart). 200 steps at 1 us, thermo every 50.
-void expect_glass_cube_run(const BenchRun& run, int ranks) {
-  ASSERT_EQ(run.status, "ok") << run.log;
-  EXPECT_EQ(run.ranks, ranks);
-  EXPECT_EQ(run.atoms, 8);
-  EXPECT_EQ(run.steps, 200);
-  EXPECT_GT(run.loop_seconds, 0.0);
-  EXPECT_GE(run.wall_seconds, run.loop_seconds);
-  EXPECT_GT(run.cpu_use_percent, 0.0);
-  EXPECT_EQ(run.thermo_steps, (std::vector<long>{0, 50, 100, 150, 200}));
-  ASSERT_EQ(run.contacts_per_particle.size(), 5u);
-  EXPECT_EQ(run.contacts_per_particle[0], 3.0);
-  ASSERT_EQ(run.kinetic_energy.size(), 5u);
-  EXPECT_EQ(run.kinetic_energy[0], 0.0);  // at rest
-  EXPECT_GT(run.kinetic_energy[4], 0.0);  // the overlaps push the beads apart, gravity pulls them down
-}
-
-TEST(LammpsBenchRun, RealLmpRunsTheGlassCube) {
-  if (!real_lmp_available()) GTEST_SKIP() << "lmp not in PATH";
-  const BenchRun run = run_many_spheres(lattice(2, 2, 2, 200, 50), 1, temp_dir("real-1").string(), 60.0);
-  expect_glass_cube_run(run, 1);
-}
-
-TEST(LammpsBenchRun, RealLmpOnTwoRanksGivesTheSameRows) {
-  if (!real_lmp_available()) GTEST_SKIP() << "lmp not in PATH";
-  if (find_in_path(mpirun_program()).empty()) GTEST_SKIP() << "mpirun not in PATH";
-  const ManySpheres m = lattice(2, 2, 2, 200, 50);
-  const BenchRun serial = run_many_spheres(m, 1, temp_dir("real-serial").string(), 60.0);
-  const BenchRun parallel = run_many_spheres(m, 2, temp_dir("real-2").string(), 60.0);
-  expect_glass_cube_run(parallel, 2);
-  ASSERT_EQ(serial.status, "ok") << serial.log;
-  // The same physics: only the order of the force sums differs between the decompositions.
-  for (std::size_t k = 0; k < serial.kinetic_energy.size(); ++k) {
-    EXPECT_NEAR(parallel.kinetic_energy[k], serial.kinetic_energy[k], 1e-9 * serial.kinetic_energy[k]) << k;
-    EXPECT_EQ(parallel.contacts_per_particle[k], serial.contacts_per_particle[k]) << k;
-  }
-}
-
-// The hand measurement of the throughput (slow; --gtest_also_run_disabled_tests): 22 x 22 x 21 =
-// 10,164 glass beads, 2000 steps, on 1 and 2 ranks.
-TEST(LammpsBenchMeasure, DISABLED_TenThousandGlassBeads) {
-  if (!real_lmp_available()) GTEST_SKIP() << "lmp not in PATH";
-  const ManySpheres m = lattice(22, 22, 21, 2000, 200);
-  std::istringstream deck(make_many_spheres_deck(m));
-  std::string line;
-  for (int k = 0; k < 40 && std::getline(deck, line); ++k) std::cout << line << "\n";
-  for (int ranks : {1, 2}) {
-    const BenchRun run = run_many_spheres(m, ranks, temp_dir(fmt::format("measure-{}", ranks)).string(), 600.0);
-    std::cout << "ranks " << ranks << ": " << run.status << " " << run.log << "\n";
-    if (run.status != "ok") continue;
-    std::cout << fmt::format("  atoms {} steps {} loop {} s wall {} s CPU use {}%: {:.4g} atom-steps/s\n", run.atoms,
-                             run.steps, run.loop_seconds, run.wall_seconds, run.cpu_use_percent,
-                             static_cast<double>(run.atoms) * static_cast<double>(run.steps) / run.loop_seconds);
-    for (std::size_t k = 0; k < run.thermo_steps.size(); ++k)
-      std::cout << fmt::format("  step {:5d}  KE {:.17g} J  contacts/particle {:.17g}\n", run.thermo_steps[k],
-                               run.kinetic_energy[k], run.contacts_per_particle[k]);
-  }
 }
 
 }  // namespace

@@ -1,22 +1,21 @@
 // The LAMMPS reference: deck generation (golden file), the dump parser (a captured dump), the
-// Tsuji-coefficient inversion, failure handling with fake `lmp` binaries, and one short run of the
-// real `lmp` against the closed form e' = e.
+// Tsuji-coefficient inversion and failure handling with fake `lmp` binaries. The real `lmp`:
+// lammps_run_test.cpp.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <sstream>
 
 #include "../../references/lammps/src/mapping.h"
-#include "demcheck/harness/observables.h"
-#include "demcheck/harness/runner.h"
 #include "demcheck/harness/scenario.h"
 #include "demcheck/lammps/lammps.h"
+#include "support/cases.h"
+#include "support/paths.h"
+#include "support/scratch.h"
 
 namespace demcheck::lammps {
 namespace {
@@ -37,7 +36,7 @@ void write_text(const fs::path& p, const std::string& text) {
 
 // Compares with tests/data/lammps/<name>, or rewrites it when DEMCHECK_REGENERATE_GOLDEN=1.
 void expect_golden(const std::string& name, const std::string& actual) {
-  const fs::path path = fs::path(DEMCHECK_TEST_DATA) / "lammps" / name;
+  const fs::path path = fs::path(test::test_data_dir()) / "lammps" / name;
   const char* regenerate = std::getenv("DEMCHECK_REGENERATE_GOLDEN");
   if (regenerate != nullptr && std::string(regenerate) == "1") {
     write_text(path, actual);
@@ -47,39 +46,17 @@ void expect_golden(const std::string& name, const std::string& actual) {
   EXPECT_EQ(read_text(path), actual) << "differs from " << path << " (DEMCHECK_REGENERATE_GOLDEN=1 rewrites it)";
 }
 
-Scenario scenario(const std::string& file) { return load_scenario(std::string(DEMCHECK_SCENARIO_DIR) + "/" + file); }
+using test::cases_of;
+using test::load_bundled;
 
-// The cases of one model of a scenario, optionally only those whose label is in `labels`.
-std::vector<Case> group_of(const Scenario& s, NormalModel model, const std::vector<std::string>& labels = {}) {
-  std::vector<Case> g;
-  for (const Case& c : s.cases)
-    if (c.model == model && (labels.empty() || std::find(labels.begin(), labels.end(), c.label) != labels.end()))
-      g.push_back(c);
-  return g;
-}
+fs::path temp_dir(const std::string& name) { return test::scratch_dir("lammps-test", name); }
 
-// A temp folder of this test's own.
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("demcheck-lammps-test-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-// Sets DEMCHECK_LMP for the scope of a test.
-struct LmpOverride {
-  explicit LmpOverride(const std::string& program) { ::setenv("DEMCHECK_LMP", program.c_str(), 1); }
-  ~LmpOverride() { ::unsetenv("DEMCHECK_LMP"); }
+// DEMCHECK_LMP set to a stand-in `lmp` for the scope of a test.
+struct LmpOverride : test::ScopedEnvironment {
+  explicit LmpOverride(const std::string& program) : ScopedEnvironment("DEMCHECK_LMP", program) {}
 };
 
-fs::path fake_lmp(const fs::path& dir, const std::string& body) {
-  const fs::path p = dir / "fake-lmp";
-  write_text(p, "#!/bin/sh\n" + body + "\n");
-  fs::permissions(p, fs::perms::owner_all);
-  return p;
-}
-
-bool real_lmp_available() { return std::getenv("DEMCHECK_LMP") == nullptr && !lmp_program().empty() && std::system("command -v lmp > /dev/null 2>&1") == 0; }
+fs::path fake_lmp(const fs::path& dir, const std::string& body) { return test::fake_program(dir, "fake-lmp", body); }
 
 TEST(LammpsTsuji, CoefficientMakesThePolynomialHonourE) {
   // alpha(e) = sqrt(5)(-ln e)/sqrt(pi^2 + ln^2 e): at e = 0.5, sqrt(5) 0.693147 / sqrt(9.869604 + 0.480453)
@@ -96,12 +73,12 @@ TEST(LammpsTsuji, CoefficientMakesThePolynomialHonourE) {
 }
 
 TEST(LammpsMapping, UnavailableCasesSayWhy) {
-  EXPECT_NE(unavailable_reason(scenario("3_normal_impact.toml").cases.back()), "");  // flores comes last
-  EXPECT_NE(unavailable_reason(group_of(scenario("5_sliding.toml"), NormalModel::hooke).front()).find("box"),
+  EXPECT_NE(unavailable_reason(load_bundled("3_normal_impact.toml").cases.back()), "");  // flores comes last
+  EXPECT_NE(unavailable_reason(cases_of(load_bundled("5_sliding.toml"), NormalModel::hooke).front()).find("box"),
             std::string::npos);
-  EXPECT_NE(unavailable_reason(group_of(scenario("2_cohesion.toml"), NormalModel::hooke).front()).find("cohesion"),
+  EXPECT_NE(unavailable_reason(cases_of(load_bundled("2_cohesion.toml"), NormalModel::hooke).front()).find("cohesion"),
             std::string::npos);
-  EXPECT_EQ(unavailable_reason(group_of(scenario("6_rolling.toml"), NormalModel::hertz).front()), "");
+  EXPECT_EQ(unavailable_reason(cases_of(load_bundled("6_rolling.toml"), NormalModel::hertz).front()), "");
 }
 
 // The naive mapping differs from the workaround only in Hertz (wall, Tsuji, Mindlin) and twisting;
@@ -110,31 +87,31 @@ TEST(LammpsMapping, InputKeyIsEqualExactlyWhereTheDecksAre) {
   const ReferenceCode workaround = reference_code(Mapping::workaround);
   const ReferenceCode naive = reference_code(Mapping::naive);
   const auto same = [&](const std::vector<Case>& g) { return workaround.input_key(g) == naive.input_key(g); };
-  const Scenario impact = scenario("3_normal_impact.toml");
-  const std::vector<Case> hooke = group_of(impact, NormalModel::hooke);
+  const Scenario impact = load_bundled("3_normal_impact.toml");
+  const std::vector<Case> hooke = cases_of(impact, NormalModel::hooke);
   EXPECT_TRUE(same(hooke));
   EXPECT_NE(workaround.input_key(hooke), "");
-  EXPECT_FALSE(same(group_of(impact, NormalModel::hertz)));
-  EXPECT_FALSE(same(group_of(scenario("7_spinning.toml"), NormalModel::hooke)));  // twisting sds / marshall
+  EXPECT_FALSE(same(cases_of(impact, NormalModel::hertz)));
+  EXPECT_FALSE(same(cases_of(load_bundled("7_spinning.toml"), NormalModel::hooke)));  // twisting sds / marshall
   // the key is the deck without its header line, which names the mapping
   const std::string deck = make_deck(hooke, Mapping::workaround);
   EXPECT_NE(workaround.input_key(hooke).find(deck.substr(deck.find('\n') + 1)), std::string::npos);
   // a group with nothing to run has no key: nothing to share
-  EXPECT_EQ(workaround.input_key(group_of(scenario("2_cohesion.toml"), NormalModel::hooke)), "");
+  EXPECT_EQ(workaround.input_key(cases_of(load_bundled("2_cohesion.toml"), NormalModel::hooke)), "");
 }
 
 TEST(LammpsDeck, MatchesGoldenFiles) {
-  const Scenario impact = scenario("3_normal_impact.toml");
-  expect_golden("normal_impact_hooke.in", make_deck(group_of(impact, NormalModel::hooke, {"e=0.500", "e=0.900"}),
+  const Scenario impact = load_bundled("3_normal_impact.toml");
+  expect_golden("normal_impact_hooke.in", make_deck(cases_of(impact, NormalModel::hooke, {"e=0.500", "e=0.900"}),
                                                     Mapping::workaround));
-  const Scenario spin = scenario("7_spinning.toml");
-  expect_golden("spinning_hertz.in", make_deck(group_of(spin, NormalModel::hertz), Mapping::workaround));
-  expect_golden("spinning_hertz_naive.in", make_deck(group_of(spin, NormalModel::hertz), Mapping::naive));
+  const Scenario spin = load_bundled("7_spinning.toml");
+  expect_golden("spinning_hertz.in", make_deck(cases_of(spin, NormalModel::hertz), Mapping::workaround));
+  expect_golden("spinning_hertz_naive.in", make_deck(cases_of(spin, NormalModel::hertz), Mapping::naive));
 }
 
 TEST(LammpsDump, ParsesCapturedDumps) {
   // Captured from `lmp` running tests/data/lammps/normal_impact_hooke.in (first frames, both dumps).
-  const fs::path dir = fs::path(DEMCHECK_TEST_DATA) / "lammps";
+  const fs::path dir = fs::path(test::test_data_dir()) / "lammps";
   std::vector<DumpFrame> frames = parse_atom_dump(read_text(dir / "captured_atoms.dump"));
   parse_pair_dump(read_text(dir / "captured_pairs.dump"), frames);
   ASSERT_GE(frames.size(), 3u);
@@ -156,7 +133,7 @@ TEST(LammpsDump, ParsesCapturedDumps) {
 
 TEST(LammpsRun, MissingBinaryIsUnavailable) {
   LmpOverride lmp("demcheck-no-such-lmp-binary");
-  const std::vector<Case> g = group_of(scenario("3_normal_impact.toml"), NormalModel::hooke, {"e=0.500"});
+  const std::vector<Case> g = cases_of(load_bundled("3_normal_impact.toml"), NormalModel::hooke, {"e=0.500"});
   const auto out = reference_code(Mapping::workaround).run_group(g, {temp_dir("missing").string(), 10.0});
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].status, "unavailable");
@@ -166,7 +143,7 @@ TEST(LammpsRun, MissingBinaryIsUnavailable) {
 TEST(LammpsRun, NonZeroExitFailsWithLogPaths) {
   const fs::path dir = temp_dir("exit1");
   LmpOverride lmp(fake_lmp(dir, "echo broken; exit 1").string());
-  const std::vector<Case> g = group_of(scenario("3_normal_impact.toml"), NormalModel::hooke, {"e=0.500"});
+  const std::vector<Case> g = cases_of(load_bundled("3_normal_impact.toml"), NormalModel::hooke, {"e=0.500"});
   const auto out = reference_code(Mapping::workaround).run_group(g, {(dir / "work").string(), 10.0});
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].status, "failed");
@@ -179,7 +156,7 @@ TEST(LammpsRun, NonZeroExitFailsWithLogPaths) {
 TEST(LammpsRun, HangTimesOut) {
   const fs::path dir = temp_dir("hang");
   LmpOverride lmp(fake_lmp(dir, "sleep 60").string());
-  const std::vector<Case> g = group_of(scenario("3_normal_impact.toml"), NormalModel::hooke, {"e=0.500"});
+  const std::vector<Case> g = cases_of(load_bundled("3_normal_impact.toml"), NormalModel::hooke, {"e=0.500"});
   const auto start = std::chrono::steady_clock::now();
   const auto out = reference_code(Mapping::workaround).run_group(g, {(dir / "work").string(), 1.0});
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
@@ -191,37 +168,17 @@ TEST(LammpsRun, HangTimesOut) {
 TEST(LammpsRun, FakeBinaryWithoutDumpsFailsUnreadable) {
   const fs::path dir = temp_dir("nodump");
   LmpOverride lmp(fake_lmp(dir, "exit 0").string());
-  const std::vector<Case> g = group_of(scenario("3_normal_impact.toml"), NormalModel::hooke, {"e=0.500"});
+  const std::vector<Case> g = cases_of(load_bundled("3_normal_impact.toml"), NormalModel::hooke, {"e=0.500"});
   const auto out = reference_code(Mapping::workaround).run_group(g, {(dir / "work").string(), 10.0});
   EXPECT_EQ(out[0].status, "failed");
   EXPECT_NE(out[0].log.find("atoms_0.dump"), std::string::npos) << out[0].log;
-}
-
-// End to end: the e = 0.5 Hooke head-on impact through the real lmp with a coarse dt of 1e-4 s
-// (t_c = 0.0306 s here, so ~300 steps per contact). Hooke with `damping velocity` and the exact g_n
-// is the linear oscillator the closed form describes; velocity Verlet at dt = t_c/300 keeps e' within
-// 2.6e-3 of e, the integrator's error at that ratio: our solver gives the same e' (0.502552) at this
-// dt, measured. So e' is asserted against 0.5 within 3e-3 and against our solver within 1e-5 (the
-// two codes integrate the same equations with the same velocity-Verlet steps).
-TEST(LammpsRun, RealLmpHonoursRestitutionForHooke) {
-  if (!real_lmp_available()) GTEST_SKIP() << "lmp not in PATH";
-  std::vector<Case> g = group_of(scenario("3_normal_impact.toml"), NormalModel::hooke, {"e=0.500"});
-  ASSERT_EQ(g.size(), 1u);
-  g[0].dt = 1e-4;
-  g[0].duration = 0.06;
-  const auto out = reference_code(Mapping::workaround).run_group(g, {temp_dir("e2e").string(), 60.0});
-  ASSERT_EQ(out[0].status, "ok") << out[0].log;
-  const Observables o = extract_observables(g[0], out[0].trajectory);
-  EXPECT_NEAR(o.values.at("e_out"), 0.5, 3e-3);
-  const Observables ours = extract_observables(g[0], run_solver(g[0]).trajectory);
-  EXPECT_NEAR(o.values.at("e_out"), ours.values.at("e_out"), 1e-5);
 }
 
 // A settling bed is a container: a fix wall/gran per plate on every atom, on the side the bed lies,
 // and [stop] as fix halt at the kinetic-energy threshold from min_time on; other cases with several
 // plates, tilted walls or twisting between spheres say why they are not mapped.
 TEST(LammpsMapping, ASettlingBedIsAContainerOfAxisAlignedWalls) {
-  const Case bed = scenario("8_settling.toml").cases.front();
+  const Case bed = load_bundled("8_settling.toml").cases.front();
   ASSERT_EQ(unavailable_reason(bed), "");
   const std::string deck = make_deck({bed}, Mapping::workaround);
   for (const char* wall : {"zplane 0 NULL\n", "xplane 0 NULL\n", "xplane NULL 0.006\n", "yplane 0 NULL\n",
@@ -247,59 +204,6 @@ TEST(LammpsMapping, ASettlingBedIsAContainerOfAxisAlignedWalls) {
   EXPECT_NE(unavailable_reason(twisting).find("twisting"), std::string::npos);
 }
 
-// The real `lmp` settles a small bed (the scenario's first 40 beads) and its box carries the bed's
-// weight, the closed form of test 8 (container_load_ratio 1 within the scenario's 1e-2).
-TEST(LammpsRun, RealLmpSettlesABedAndTheBoxCarriesItsWeight) {
-  if (!real_lmp_available()) GTEST_SKIP() << "lmp not in PATH";
-  Case bed = scenario("8_settling.toml").cases.front();
-  std::vector<BodySpec> kept;
-  int beads = 0;
-  for (const BodySpec& b : bed.bodies)
-    if (b.shape == Shape::plate || beads++ < 40) kept.push_back(b);
-  bed.bodies = kept;
-  const auto out = reference_code(Mapping::workaround).run_group({bed}, {temp_dir("settling").string(), 120.0});
-  ASSERT_EQ(out[0].status, "ok") << out[0].log;
-  const Observables o = extract_observables(bed, out[0].trajectory);
-  EXPECT_LT(o.values.at("settle_time"), bed.duration);
-  EXPECT_NEAR(o.values.at("container_load_ratio"), 1.0, 1e-2);
-  EXPECT_EQ(o.values.at("escaped"), 0.0);
-  EXPECT_GT(o.values.at("coordination_number"), 1.0);
-}
-
-// Test 4 asks for every step; the deck dumps every 10th with a per-step stick average. The results
-// must be those of per-step frames: slid_throughout, e_t and omega' on angles either side of the
-// onset (61.0 deg for Hooke), against the same deck forced to dump every step (no thinning when the
-// run is not a whole number of thinned frames: duration + 1 step). (Measured from 60.8 to 61.8 deg in
-// 0.01-deg steps: no stick here is shorter than 10 steps, so the next test checks the flag itself.)
-TEST(LammpsRun, ThinnedFramesKeepTheSlidingFlagOfEveryStep) {
-  if (!real_lmp_available()) GTEST_SKIP() << "lmp not in PATH";
-  std::vector<Case> thinned = group_of(scenario("4_oblique_impact.toml"), NormalModel::hooke,
-                                       {"phi=30.0", "phi=60.9", "phi=61.0", "phi=70.0"});
-  ASSERT_EQ(thinned.size(), 4u);
-  const std::string deck = make_deck(thinned, Mapping::workaround);
-  EXPECT_NE(deck.find("fix stick_1 all ave/atom 1 10 10 v_stick_1"), std::string::npos);
-  EXPECT_NE(deck.find("dump atoms all custom 10 "), std::string::npos);
-  std::vector<Case> per_step = thinned;
-  for (Case& c : per_step) c.duration += c.dt;
-  EXPECT_EQ(make_deck(per_step, Mapping::workaround).find("ave/atom"), std::string::npos);
-  const auto a = reference_code(Mapping::workaround).run_group(thinned, {temp_dir("thinned").string(), 120.0});
-  const auto b = reference_code(Mapping::workaround).run_group(per_step, {temp_dir("per-step").string(), 120.0});
-  for (std::size_t k = 0; k < thinned.size(); ++k) {
-    ASSERT_EQ(a[k].status, "ok") << a[k].log;
-    ASSERT_EQ(b[k].status, "ok") << b[k].log;
-    EXPECT_LT(a[k].trajectory.frames.size() * 5, b[k].trajectory.frames.size());
-    const Observables oa = extract_observables(thinned[k], a[k].trajectory);
-    const Observables ob = extract_observables(per_step[k], b[k].trajectory);
-    for (const char* m : {"slid_throughout", "e_t", "omega_out"})
-      EXPECT_EQ(oa.values.at(m), ob.values.at(m)) << thinned[k].label << " " << m;
-  }
-  // Both sides of the onset are covered: the flag really decides something here.
-  const Observables first = extract_observables(thinned[0], a[0].trajectory);
-  const Observables last = extract_observables(thinned[3], a[3].trajectory);
-  EXPECT_EQ(first.values.at("slid_throughout"), 0.0);
-  EXPECT_EQ(last.values.at("slid_throughout"), 1.0);
-}
-
 // A thinned frame's f_stick_<wall> column: any stuck step since the previous frame (a positive
 // average) marks the atom stuck, which trajectory.cpp turns into sliding = false.
 TEST(LammpsDump, StickAverageColumnMarksTheAtomStuck) {
@@ -315,45 +219,6 @@ TEST(LammpsDump, StickAverageColumnMarksTheAtomStuck) {
   EXPECT_TRUE(frames[0].atoms[0].stuck);   // stuck at 1 of the 10 steps
   EXPECT_FALSE(frames[0].atoms[1].stuck);  // slid at every step
   EXPECT_TRUE(frames[0].atoms[0].wall_contact);
-}
-
-// Measurement over whole scenarios (slow; run with --gtest_also_run_disabled_tests): prints the
-// observables for the report in docs/references/lammps.md.
-TEST(LammpsMeasure, DISABLED_Scenarios) {
-  const char* files[] = {"1_stack.toml", "3_normal_impact.toml", "4_oblique_impact.toml", "6_rolling.toml", "7_spinning.toml"};
-  const char* only = std::getenv("DEMCHECK_LAMMPS_MEASURE");  // one scenario file, or all
-  for (const char* file : files) {
-    if (only != nullptr && std::string(only) != file) continue;
-    const Scenario s = scenario(file);
-    for (NormalModel model : {NormalModel::hooke, NormalModel::hertz}) {
-      for (Mapping mapping : {Mapping::workaround, Mapping::naive}) {
-        const std::vector<Case> g = group_of(s, model);
-        const auto start = std::chrono::steady_clock::now();
-        const auto out = reference_code(mapping).run_group(
-            g, {temp_dir(std::string(file) + to_string(model) + to_string(mapping)).string(), 300.0});
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::cout << "== " << file << " " << to_string(model) << " " << to_string(mapping) << " wall " << wall << " s\n";
-        double max_err = 0.0;
-        for (std::size_t k = 0; k < g.size(); ++k) {
-          if (out[k].status != "ok") {
-            std::cout << g[k].label << " " << out[k].status << " " << out[k].log << "\n";
-            continue;
-          }
-          const Observables o = extract_observables(g[k], out[k].trajectory);
-          if (g[k].kind == TestKind::normal_impact) {
-            max_err = std::max(max_err, std::abs(o.values.at("e_out") - g[k].sweep_value));
-            continue;
-          }
-          if (g[k].kind == TestKind::oblique_impact && g[k].sweep_value < 60.0 && std::fmod(g[k].sweep_value, 10.0) != 0.0)
-            continue;
-          std::cout << g[k].label;
-          for (const auto& [name, v] : o.values) std::cout << " " << name << "=" << v;
-          std::cout << "\n";
-        }
-        if (s.kind == TestKind::normal_impact) std::cout << "max |e'-e| = " << max_err << "\n";
-      }
-    }
-  }
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 
 #include "demcheck/solver/insertion.h"
 #include "demcheck/solver/particles.h"
-#include "glass_beads.h"
+#include "support/glass_beads.h"
 
 namespace {
 

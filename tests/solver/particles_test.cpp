@@ -10,7 +10,8 @@
 #include "demcheck/harness/runner.h"
 #include "demcheck/harness/scenario.h"
 #include "demcheck/solver/particles.h"
-#include "glass_beads.h"
+#include "support/glass_beads.h"
+#include "support/paths.h"
 
 namespace {
 
@@ -344,7 +345,7 @@ TEST(ParticleSystem, TwoBodyCasesGiveTheTwoBodyPathsNumbers) {
   int compared = 0;
   for (const char* file : {"1_stack.toml", "2_cohesion.toml", "3_normal_impact.toml", "4_oblique_impact.toml",
                            "6_rolling.toml", "7_spinning.toml"}) {
-    const Scenario s = load_scenario(std::string(DEMCHECK_SCENARIO_DIR) + "/" + file);
+    const Scenario s = test::load_bundled(file);
     for (std::size_t k = 0; k < s.cases.size(); k += 7) {  // every 7th case of a sweep
       Case c = s.cases[k];
       c.duration = std::min(c.duration, 4000 * c.dt);

@@ -1,4 +1,4 @@
-// Bodies for the many-body tests: the glass beads of SPEC 8 (E = 70 MPa, nu = 0.24, e = 0.97,
+// Bodies for the many-body tests: the glass beads of test 8 (E = 70 MPa, nu = 0.24, e = 0.97,
 // mu = 0.16, mu_r = 0.09, rho = 2500), as spheres, plates and a closed box of six plates.
 #pragma once
 
