@@ -95,14 +95,18 @@ add_library(demcheck_harness STATIC ${HARNESS_SOURCES})
 target_include_directories(demcheck_harness PUBLIC harness/include)
 target_link_libraries(demcheck_harness PUBLIC demcheck_core demcheck_solver ${DEMCHECK_REFERENCES}
   tomlplusplus::tomlplusplus Threads::Threads SQLite::SQLite3)
-target_compile_definitions(demcheck_harness PUBLIC
-  DEMCHECK_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/harness/scenarios"
-  DEMCHECK_CHRONO_DATA="${CMAKE_CURRENT_SOURCE_DIR}/references/chrono/data"
-  DEMCHECK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-target_compile_definitions(demcheck_harness PUBLIC DEMCHECK_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/reports/plot.py")
-
+# No source path is compiled in: the scenarios, Chrono's recorded data and reports/plot.py are found
+# at run time (harness/include/demcheck/harness/data_dir.h): $DEMCHECK_DATA_DIR, else
+# <bin>/../share/demcheck (the install below), else the source tree above the executable.
 add_executable(demcheck harness/src/main.cpp)
 target_link_libraries(demcheck PRIVATE demcheck_harness CLI11::CLI11)
+
+# `cmake --install build --prefix P`: P/bin/demcheck and, in the source tree's layout that the
+# run-time lookup expects at <bin>/../share/demcheck, the files it reads.
+install(TARGETS demcheck RUNTIME DESTINATION bin)
+install(DIRECTORY harness/scenarios DESTINATION share/demcheck/harness)
+install(DIRECTORY references/chrono/data DESTINATION share/demcheck/references/chrono)
+install(FILES reports/plot.py DESTINATION share/demcheck/reports)
 
 # tests/support: the builders the tests share (rows, scenario texts, cases, glass beads, scratch
 # folders), header only; tools/measure uses some of them too.

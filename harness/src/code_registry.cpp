@@ -2,10 +2,26 @@
 
 #include "demcheck/bullet/bullet.h"
 #include "demcheck/chrono/chrono.h"
+#include "demcheck/harness/data_dir.h"
 #include "demcheck/lammps/lammps.h"
 #include "demcheck/yade/yade.h"
 
 namespace demcheck {
+
+namespace {
+
+// Chrono's recorded runs: references/chrono/data of the data folder (data_dir.h). Without a data
+// folder the lookup's message stands in for the path, so that the code's missing check (and a
+// verify that needs the recorded runs) says what was looked for; listing the codes never fails.
+std::string recorded_chrono_data() {
+  try {
+    return chrono_data_dir();
+  } catch (const DataDirError& e) {
+    return e.what();
+  }
+}
+
+}  // namespace
 
 // One entry a code: adding a code is its folder under references/ and its line here.
 std::vector<ReferenceCode> registered_codes() {
@@ -13,7 +29,7 @@ std::vector<ReferenceCode> registered_codes() {
       lammps::reference_codes(),
       {yade::reference_code()},
       {bullet::reference_code()},
-      {chrono::reference_code(DEMCHECK_CHRONO_DATA)},
+      {chrono::reference_code(recorded_chrono_data())},
   };
   std::vector<ReferenceCode> codes;
   for (auto& entry : entries)

@@ -14,6 +14,7 @@
 
 #include "demcheck/harness/code_registry.h"
 #include "demcheck/harness/commands.h"
+#include "demcheck/harness/data_dir.h"
 #include "demcheck/harness/verify.h"
 
 using namespace demcheck;
@@ -58,7 +59,6 @@ int main(int argc, char** argv) {
 
   MatrixCommandOptions verify_options;
   verify_options.out_dir = "reports/verify";
-  verify_options.scenario_dir = DEMCHECK_SCENARIO_DIR;
   auto add_matrix_options = [](CLI::App* command, MatrixCommandOptions& o) {
     command->add_option("--scenarios", o.scenario_dir, "folder of scenario files (default: the bundled ones)")
         ->check(CLI::ExistingDirectory);
@@ -153,6 +153,16 @@ int main(int argc, char** argv) {
       run_options.out_dir = run_out;
       run_options.threads = threads;
       return run_command(run_options);
+    }
+    // verify and nightly default to the bundled scenarios, found at run time (data_dir.h)
+    MatrixCommandOptions& matrix_options = *nightly ? nightly_options : verify_options;
+    if ((*nightly || *verify) && matrix_options.scenario_dir.empty()) {
+      try {
+        matrix_options.scenario_dir = bundled_scenario_dir();
+      } catch (const DataDirError& e) {
+        std::cerr << "demcheck: " << e.what() << "\n";
+        return kExitBadInput;
+      }
     }
     if (*nightly) {
       nightly_options.threads = threads;

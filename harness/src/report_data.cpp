@@ -15,6 +15,7 @@
 
 #include "demcheck/core/file_io.h"
 #include "demcheck/core/subprocess.h"
+#include "demcheck/harness/data_dir.h"
 #include "demcheck/harness/verify.h"
 #include "observables_util.h"
 
@@ -24,12 +25,27 @@ namespace {
 
 constexpr double kGitTimeoutSeconds = 10.0;
 
-// Runs `git -C <source dir> ARGS` and returns its output, or "" when git fails.
+// The git checkout demcheck runs from: the data folder (data_dir.h) when it is the top of one (a
+// source tree, not an install); "" otherwise.
+std::string source_checkout() {
+  try {
+    const std::filesystem::path dir = data_dir();
+    std::error_code ec;
+    return std::filesystem::exists(dir / ".git", ec) ? dir.string() : "";
+  } catch (const DataDirError&) {
+    return "";
+  }
+}
+
+// Runs `git -C <source checkout> ARGS` and returns its output, or "" when there is no checkout or
+// git fails.
 std::string git_output(const std::vector<std::string>& args) {
+  const std::string checkout = source_checkout();
+  if (checkout.empty()) return "";
   const std::filesystem::path scratch =
       std::filesystem::temp_directory_path() / fmt::format("demcheck-git-{}", static_cast<long>(getpid()));
   std::filesystem::create_directories(scratch);
-  std::vector<std::string> argv{"git", "-C", DEMCHECK_SOURCE_DIR};
+  std::vector<std::string> argv{"git", "-C", checkout};
   argv.insert(argv.end(), args.begin(), args.end());
   const std::string log = (scratch / "git.log").string();
   const ProcessResult r = run_process(argv, scratch.string(), log, kGitTimeoutSeconds);

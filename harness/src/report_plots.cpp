@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "demcheck/harness/data_dir.h"
 #include "demcheck/harness/report.h"
 #include "demcheck/core/subprocess.h"
 
@@ -103,8 +104,8 @@ PlotOutcome run_plot_script(const std::string& dir, const std::string& script, d
 
 PlotOutcome draw_plots(const std::string& dir, const std::string& script, double timeout_seconds) {
   try {
-    return run_plot_script(dir, script, timeout_seconds);
-  } catch (const std::exception& e) {  // a filesystem error: still no reason to fail the run
+    return run_plot_script(dir, script.empty() ? plot_script() : script, timeout_seconds);
+  } catch (const std::exception& e) {  // no data folder, a filesystem error: still no reason to fail the run
     PlotOutcome outcome;
     outcome.reason = std::string("the pictures could not be drawn: ") + e.what();
     return outcome;

@@ -10,10 +10,6 @@
 #include "demcheck/core/results.h"
 #include "demcheck/harness/run_info.h"
 
-#ifndef DEMCHECK_PLOT_SCRIPT  // set by CMake to the source tree's reports/plot.py
-#define DEMCHECK_PLOT_SCRIPT "reports/plot.py"
-#endif
-
 namespace demcheck {
 
 // What became of the pictures. `reason` says why they are missing (empty when drawn); the pictures
@@ -24,11 +20,12 @@ struct PlotOutcome {
   double seconds = 0.0;  // wall time of plot.py
 };
 
-// Runs `PYTHON SCRIPT DIR` (PYTHON: $DEMCHECK_PYTHON, else /usr/bin/python3) in DIR with a timeout,
-// its output to DIR/work/plot.log. Old DIR/plots/*.png and manifest.json are removed first, so
-// what is left always belongs to this run. Never throws: a missing python or matplotlib, a crash
+// Runs `PYTHON SCRIPT DIR` (PYTHON: $DEMCHECK_PYTHON, else /usr/bin/python3; SCRIPT: when empty,
+// reports/plot.py of the data folder, data_dir.h) in DIR with a timeout, its output to
+// DIR/work/plot.log. Old DIR/plots/*.png and manifest.json are removed first, so what is left
+// always belongs to this run. Never throws: a missing python, matplotlib or data folder, a crash
 // or a timeout gives drawn = false and the reason (with the first lines of the log).
-PlotOutcome draw_plots(const std::string& dir, const std::string& script = DEMCHECK_PLOT_SCRIPT,
+PlotOutcome draw_plots(const std::string& dir, const std::string& script = "",
                        double timeout_seconds = 300.0);
 
 // junit.xml: one <testsuite> per test (first-appearance order), one <testcase> per row, named
@@ -47,7 +44,7 @@ void write_index_html(const std::vector<Row>& rows, const RunInfo& info, const P
 // The whole report of a finished run into DIR: draw_plots, then DIR/junit.xml and DIR/index.html.
 // Returns the plot outcome (also shown in the page). Throws only when a file cannot be written.
 PlotOutcome write_report(const std::vector<Row>& rows, const RunInfo& info, const std::string& dir,
-                         const std::string& script = DEMCHECK_PLOT_SCRIPT, double plot_timeout_seconds = 300.0);
+                         const std::string& script = "", double plot_timeout_seconds = 300.0);
 
 // Text made safe for HTML and XML, in element content and in quoted attributes: & < > " ' become
 // entities; control characters XML 1.0 forbids and bytes that are not valid UTF-8 become U+FFFD.
