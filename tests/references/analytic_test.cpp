@@ -270,7 +270,7 @@ TEST(Predict, NormalImpactMixesRestitutionByMinimum) {
   const auto p = predict(c);
   ASSERT_EQ(p.size(), 1u);  // no Hertz closed forms for hooke
   EXPECT_EQ(p.at("e_out").value, 0.5);  // min(0.7, 0.5)
-  EXPECT_NE(p.at("e_out").note.find("two_body_cor_b"), std::string::npos);
+  EXPECT_NE(p.at("e_out").note.find("physics.md eq. (68)"), std::string::npos);
 }
 
 TEST(Predict, ObliqueImpactAboveAndBelowThreshold) {
