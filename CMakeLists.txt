@@ -82,11 +82,15 @@ demcheck_reference(yade)
 demcheck_reference(bullet demcheck_parameterisation PkgConfig::BULLET)
 demcheck_reference(chrono)
 
-# harness/: scenario parsing, runners, observables, comparison, divergence table.
+# harness/: scenario parsing, runners, observables, comparison, divergence table; harness/kinds/: one
+# folder per test kind (its observables, closed forms, kept trajectories, pictures) and their registry.
 file(GLOB HARNESS_SOURCES CONFIGURE_DEPENDS harness/src/*.cpp)
+file(GLOB_RECURSE KIND_SOURCES CONFIGURE_DEPENDS harness/kinds/*.cpp)
 list(FILTER HARNESS_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
-add_library(demcheck_harness STATIC ${HARNESS_SOURCES})
+add_library(demcheck_harness STATIC ${HARNESS_SOURCES} ${KIND_SOURCES})
 target_include_directories(demcheck_harness PUBLIC harness/include)
+# The kinds use the observable helpers of harness/src and their shared picture helpers.
+target_include_directories(demcheck_harness PRIVATE harness/src harness/kinds)
 target_link_libraries(demcheck_harness PUBLIC demcheck_core demcheck_solver demcheck_analytic demcheck_lammps
   demcheck_yade demcheck_bullet demcheck_chrono tomlplusplus::tomlplusplus Threads::Threads
   SQLite::SQLite3)

@@ -7,6 +7,10 @@ The folder layout and the manifest format are in docs/report-data.md. This scrip
 it draws values that are already in results.json (a closed form is a row's `expected` with reference
 "analytic") or in the kept trajectory CSVs (projections and norms of the recorded vectors only).
 
+What a test's pictures draw is data, not code here: DIR/data/plots.json, written by the test's kind
+(harness/kinds/<kind>/kind.cpp), names for each picture one of the LAYOUTS below with its metrics or
+columns, axis labels, reference lines, file name and caption. Nothing here knows a test by its name.
+
 Every picture is drawn on its own: one that cannot be drawn, or that raises, goes to the manifest's
 "missing" list with the reason, and the others are still drawn.
 
@@ -31,13 +35,6 @@ PNG_METADATA = {"Software": None}   # no version string: the same input gives th
 RESIDUAL_FLOOR = 1e-17              # |e' - e| = 0 exactly is drawn here on the log axis
 SPARSE_SERIES = 30                  # series with at most this many points get markers
 ASSERTED = ("pass", "fail", "expected_divergence")
-
-# Trajectory tests: which picture, and which torque the fourth panel shows.
-TORQUE_SOURCE = {
-    "sliding": ("body", "|torque on the body| (N m)"),
-    "rolling": ("mr", "|rolling torque| (N m)"),
-    "spinning": ("mt", "|spinning torque| (N m)"),
-}
 
 MODEL_STYLES = [("o", "-"), ("s", "--"), ("^", ":"), ("D", "-."), ("v", (0, (5, 1))), ("x", (0, (1, 3)))]
 KNOWN_MODELS = ["hooke", "hertz", "flores"]
@@ -266,7 +263,7 @@ def fmt(x):
 
 
 # ---------------------------------------------------------------------------------------------------
-# Row-based pictures (tests normal_impact and oblique_impact)
+# The rows of results.json
 
 
 class RowIndex:
@@ -312,33 +309,46 @@ def ordered(items, order):
     return sorted(items, key=lambda x: rank.get(x, len(rank)))
 
 
-def plot_normal_impact(plt, ctx):
-    """e' against e, every code and model, with the identity and |e' - e| on a log axis."""
-    rows = [r for r in ctx.index.of("normal_impact", "e_out", "analytic")]
+def text(template, **values):
+    """A spec's text with {model}, {value}, ... replaced (plain replacement: no other brace is special)."""
+    for key, value in values.items():
+        template = template.replace("{" + key + "}", value)
+    return template
+
+
+# ---------------------------------------------------------------------------------------------------
+# Layouts drawn from the rows alone
+
+
+def value_against_expected(plt, ctx, test, spec):
+    """A metric against its expected value (the input of the case), every code and model, with the
+    identity line, and |value - expected| on a log axis below."""
+    metric, reference, key = spec["metric"], spec["reference"], spec["label_key"]
+    rows = [r for r in ctx.index.of(test, metric, reference)]
     if not rows:
-        raise Missing("no e_out rows with reference analytic in results.json")
-    # The input e of a case: the analytic expected of its e_out rows (exact), else its label.
-    e_of_case = {}
+        raise Missing("no %s rows with reference %s in results.json" % (metric, reference))
+    # The input of a case: the expected of its rows (exact), else its label.
+    input_of_case = {}
     for r in rows:
         e = number(r.get("expected"))
         if e is not None:
-            e_of_case.setdefault(r.get("case"), e)
+            input_of_case.setdefault(r.get("case"), e)
     series = {}
     for r in rows:
         value = number(r.get("value"))
         e = number(r.get("expected"))
         if e is None:
-            e = e_of_case.get(r.get("case"), label_value(r.get("case"), "e"))
+            e = input_of_case.get(r.get("case"), label_value(r.get("case"), key))
         if value is None or e is None:
             continue
         residual = number(r.get("abs_err"))
         series.setdefault((row_label(r), r.get("model")), []).append((e, value, residual))
     if not series:
-        raise Missing("every e_out row of normal_impact has a null value")
+        raise Missing("every %s row of %s has a null value" % (metric, test))
 
     fig, axes = figure(plt, 2, 1, 9.5, 7.0, sharex=True, gridspec_kw={"height_ratios": [3, 2]})
     top, bottom = axes[0][0], axes[1][0]
-    top.plot([0, 1], [0, 1], color="black", lw=0.8, label="_identity", zorder=0)
+    top.plot(spec["identity"], spec["identity"], color="black", lw=0.8, label="_identity", zorder=0)
     any_floor = False
     labels = ordered({k[0] for k in series}, ctx.index.labels)
     models = ordered({k[1] for k in series}, ctx.styles.models)
@@ -353,68 +363,74 @@ def plot_normal_impact(plt, ctx):
             if res:
                 any_floor = any_floor or any(r == 0 for _, r in res)
                 bottom.plot([p[0] for p in res], [max(r, RESIDUAL_FLOOR) for _, r in res], **kw)
-    top.set_ylabel("e' (measured)")
-    top.set_title("Normal impact: restitution out against restitution in")
+    top.set_ylabel(spec["y_label"])
+    top.set_title(spec["axes_title"])
     top.grid(alpha=0.3)
     bottom.set_yscale("log")
-    bottom.set_xlabel("e (input)")
-    bottom.set_ylabel("|e' - e|")
+    bottom.set_xlabel(spec["x_label"])
+    bottom.set_ylabel(spec["residual_label"])
     bottom.grid(alpha=0.3, which="both")
     code_model_legend(fig, top, ctx.styles, labels, models)
     layout(fig)
-    rel = save(plt, fig, ctx.root, "normal_impact_restitution")
-    caption = ("e' (metric e_out) against the input e for every code and model; the black line is e' = e. "
-               "Lower panel: |e' - e| (the rows' abs_err against the closed form)")
+    rel = save(plt, fig, ctx.root, spec["file"])
+    caption = spec["caption"]
     caption += ", zeros drawn at %g." % RESIDUAL_FLOOR if any_floor else "."
-    return [(rel, "Normal impact: e' against e", caption)]
+    return [(rel, spec["title"], caption)]
 
 
-def plot_oblique_impact(plt, ctx):
-    """Per model: e_t and omega' against the impact angle, closed form and threshold angles."""
+def metrics_against_metric(plt, ctx, test, spec):
+    """Per model: each panel's metric against a measured metric (x), with the closed form, a vertical
+    line per code (a sweep metric) and one for that sweep metric's closed form."""
     index = ctx.index
-    metric_rows = {m: index.of("oblique_impact", m) for m in ("e_t", "omega_out", "phi_deg")}
-    if not metric_rows["e_t"] and not metric_rows["omega_out"]:
-        raise Missing("no e_t or omega_out rows in results.json")
-    phi_of = measured(metric_rows["phi_deg"])
-    onset = {}          # (model, label) -> onset_full_sliding_deg
-    rigid = {}          # model -> analytic expected of the onset (the rigid-body threshold)
-    for r in index.of("oblique_impact", "onset_full_sliding_deg"):
+    x = spec["x"]
+    panels = [p["metric"] for p in spec["panels"]]
+    lines, reference = spec["code_lines"], spec["reference_line"]
+    metric_rows = {m: index.of(test, m) for m in panels + [x["metric"]]}
+    if not any(metric_rows[m] for m in panels):
+        raise Missing("no %s rows in results.json" % " or ".join(panels))
+    x_of = measured(metric_rows[x["metric"]])
+    at_code = {}        # (model, label) -> the code's value of the line metric
+    for r in index.of(test, lines["metric"]):
         v = number(r.get("value"))
         if v is not None:
-            onset.setdefault((r.get("model"), row_label(r)), v)
+            at_code.setdefault((r.get("model"), row_label(r)), v)
+    at_reference = {}   # model -> the reference's expected of the reference-line metric
+    for r in index.of(test, reference["metric"]):
         e = number(r.get("expected"))
-        if e is not None and r.get("reference") == "analytic":
-            rigid.setdefault(r.get("model"), e)
+        if e is not None and r.get("reference") == reference["reference"]:
+            at_reference.setdefault(r.get("model"), e)
 
-    def angle(case, model, label):
-        phi = phi_of.get((case, model, label))
-        return phi if phi is not None else label_value(case, "phi")
+    def abscissa(case, model, label):
+        value = x_of.get((case, model, label))
+        return value if value is not None else label_value(case, x["label_key"])
 
-    models = ordered({r.get("model") for m in ("e_t", "omega_out") for r in metric_rows[m]}, ctx.styles.models)
+    models = ordered({r.get("model") for m in panels for r in metric_rows[m]}, ctx.styles.models)
     outputs = []
     for model in models:
         try:
-            outputs.append(oblique_figure(plt, ctx, model, metric_rows, angle, onset, rigid))
+            outputs.append(metrics_figure(plt, ctx, spec, model, metric_rows, abscissa, at_code, at_reference))
         except Missing as e:
-            ctx.missing("oblique_impact", "model %s: %s" % (model, e))
+            ctx.missing(test, "model %s: %s" % (model, e))
         except Exception as e:  # one model's picture must not stop the others
-            ctx.crashed("oblique_impact", "model %s" % model, e)
+            ctx.crashed(test, "model %s" % model, e)
     if not outputs:
-        raise Missing("no oblique-impact picture could be drawn")
+        raise Missing("no %s picture could be drawn" % test)
     return outputs
 
 
-def oblique_figure(plt, ctx, model, metric_rows, angle, onset, rigid):
-    fig, axes = figure(plt, 1, 2, 11.0, 4.6)
+def metrics_figure(plt, ctx, spec, model, metric_rows, abscissa, at_code, at_reference):
+    panels = spec["panels"]
+    closed_form, lines, reference = spec["closed_form"], spec["code_lines"], spec["reference_line"]
+    fig, axes = figure(plt, 1, len(panels), 11.0, 4.6)
     labels_drawn = []
-    for ax, metric, ylabel in ((axes[0][0], "e_t", "e_t"), (axes[0][1], "omega_out", "omega' (rad/s)")):
-        rows = [r for r in metric_rows[metric] if r.get("model") == model]
+    for ax, panel in zip(axes[0], panels):
+        rows = [r for r in metric_rows[panel["metric"]] if r.get("model") == model]
         values = measured(rows)
         series = {}
         for (case, _, label), v in values.items():
-            phi = angle(case, model, label)
-            if phi is not None:
-                series.setdefault(label, []).append((phi, v))
+            at = abscissa(case, model, label)
+            if at is not None:
+                series.setdefault(label, []).append((at, v))
         for label in ordered(series, ctx.index.labels):
             points = sorted(series[label])
             ax.plot([p[0] for p in points], [p[1] for p in points],
@@ -424,51 +440,48 @@ def oblique_figure(plt, ctx, model, metric_rows, angle, onset, rigid):
         closed = {}
         for r in rows:
             e = number(r.get("expected"))
-            if r.get("reference") == "analytic" and e is not None:
-                phi = angle(r.get("case"), model, row_label(r))
-                if phi is not None:
-                    closed.setdefault(phi, e)
+            if r.get("reference") == closed_form["reference"] and e is not None:
+                at = abscissa(r.get("case"), model, row_label(r))
+                if at is not None:
+                    closed.setdefault(at, e)
         if closed:
             points = sorted(closed.items())
             ax.plot([p[0] for p in points], [p[1] for p in points], color="black", lw=0.9, zorder=5,
                     label="closed form")
         for label in labels_drawn:
-            if (model, label) in onset:
-                ax.axvline(onset[(model, label)], color=ctx.styles.colour(label), lw=0.8, linestyle=":")
-        if model in rigid:
-            ax.axvline(rigid[model], color="black", lw=1.0, linestyle="--")
-        ax.set_xlabel("impact angle phi (deg)")
-        ax.set_ylabel(ylabel)
+            if (model, label) in at_code:
+                ax.axvline(at_code[(model, label)], color=ctx.styles.colour(label), lw=0.8, linestyle=":")
+        if model in at_reference:
+            ax.axvline(at_reference[model], color="black", lw=1.0, linestyle="--")
+        ax.set_xlabel(spec["x"]["label"])
+        ax.set_ylabel(panel["label"])
         ax.grid(alpha=0.3)
     if not labels_drawn:
         plt.close(fig)
-        raise Missing("no e_t or omega_out value for this model")
+        raise Missing("no %s value for this model" % " or ".join(p["metric"] for p in panels))
     from matplotlib.lines import Line2D
 
     handles = [Line2D([], [], color=ctx.styles.colour(l), lw=2) for l in labels_drawn]
     names = list(labels_drawn)
     handles.append(Line2D([], [], color="black", lw=0.9))
-    names.append("closed form (analytic)")
+    names.append(closed_form["legend"])
     handles.append(Line2D([], [], color="0.3", lw=0.8, linestyle=":"))
-    names.append("onset of full sliding (per code)")
-    if model in rigid:
+    names.append(lines["legend"])
+    if model in at_reference:
         handles.append(Line2D([], [], color="black", lw=1.0, linestyle="--"))
-        names.append("rigid threshold %s deg" % fmt(rigid[model]))
-    axes[0][1].legend(handles, names, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0),
-                      borderaxespad=0.0, frameon=False)
-    fig.suptitle("Oblique impact (%s): tangential restitution and spin against the impact angle" % model,
-                 fontsize=11)
+        names.append(text(reference["legend"], value=fmt(at_reference[model])))
+    axes[0][-1].legend(handles, names, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0),
+                       borderaxespad=0.0, frameon=False)
+    fig.suptitle(text(spec["suptitle"], model=model), fontsize=11)
     layout(fig)
-    rel = save(plt, fig, ctx.root, "oblique_impact_%s" % model)
-    caption = ("%s: e_t and omega' against the impact angle for every code; thin black: the closed form "
-               "(rows' expected, reference analytic, where it applies); dotted verticals: each code's "
-               "onset_full_sliding_deg" % model)
-    caption += "; dashed: the rigid-body threshold %s deg." % fmt(rigid[model]) if model in rigid else "."
-    return rel, "Oblique impact, %s" % model, caption
+    rel = save(plt, fig, ctx.root, text(spec["file"], model=model))
+    caption = text(spec["caption"], model=model)
+    caption += text(reference["caption"], value=fmt(at_reference[model])) if model in at_reference else "."
+    return rel, text(spec["title"], model=model), caption
 
 
 # ---------------------------------------------------------------------------------------------------
-# Trajectory pictures
+# Layouts drawn from the kept trajectories
 
 
 def vectors(table, prefix_or_columns):
@@ -482,13 +495,13 @@ def series_label(traj, several_cases):
     return traj.label + (" / " + traj.case if several_cases else "")
 
 
-def plot_motion(plt, ctx, test):
-    """Per model: x(t), v(t), |omega|(t) and the torque of the moving body, every code overlaid."""
+def moving_body(plt, ctx, test, spec):
+    """Per model: one panel per series of the moving body against time, every code overlaid."""
     trajectories = ctx.trajectories_of(test)
     outputs = []
     for model in ordered({t.model for t in trajectories}, ctx.styles.models):
         try:
-            outputs.append(motion_figure(plt, ctx, test, model, [t for t in trajectories if t.model == model]))
+            outputs.append(moving_body_figure(plt, ctx, spec, model, [t for t in trajectories if t.model == model]))
         except Missing as e:
             ctx.missing(test, "model %s: %s" % (model, e))
         except Exception as e:
@@ -498,11 +511,21 @@ def plot_motion(plt, ctx, test):
     return outputs
 
 
-def motion_figure(plt, ctx, test, model, trajectories):
-    source, torque_label = TORQUE_SOURCE[test]
+def launch_series(panel, position, velocity, launch):
+    """The distance or velocity along the launch direction (None: as norms)."""
+    import numpy as np
+
+    if panel["series"] == "launch_distance":
+        return (position - position[0]) @ launch if launch is not None else np.linalg.norm(position - position[0], axis=1)
+    return velocity @ launch if launch is not None else np.linalg.norm(velocity, axis=1)
+
+
+def moving_body_figure(plt, ctx, spec, model, trajectories):
+    panels = spec["panels"]
     several_cases = len({t.case for t in trajectories}) > 1
-    fig, axes = figure(plt, 2, 2, 11.0, 6.8, sharex=True)
-    ax_x, ax_v, ax_w, ax_m = axes[0][0], axes[0][1], axes[1][0], axes[1][1]
+    rows = (len(panels) + 1) // 2
+    fig, axes = figure(plt, rows, 2, 11.0, 3.4 * rows, sharex=True)
+    flat = [ax for row in axes for ax in row]
     import numpy as np
 
     drawn, problems, usable = [], [], []
@@ -522,59 +545,61 @@ def motion_figure(plt, ctx, test, model, trajectories):
         t = body["t"]
         position = vectors(body, ("x", "y", "z"))
         velocity = vectors(body, ("vx", "vy", "vz"))
-        if along:
-            launch = velocity[0] / np.linalg.norm(velocity[0])
-            x, v = (position - position[0]) @ launch, velocity @ launch
-        else:
-            x, v = np.linalg.norm(position - position[0], axis=1), np.linalg.norm(velocity, axis=1)
+        launch = velocity[0] / np.linalg.norm(velocity[0]) if along else None
         style = dict(color=ctx.styles.colour(traj.label), lw=1.3,
                      linestyle=["-", "--", "-.", ":"][k % 4] if several_cases else "-")
         name = series_label(traj, several_cases)
-        ax_x.plot(t, x, label=name, **style)
-        ax_v.plot(t, v, **style)
-        ax_w.plot(t, np.linalg.norm(vectors(body, ("wx", "wy", "wz")), axis=1), **style)
-        try:
-            if source == "body":
-                torque = vectors(body, ("tx", "ty", "tz"))
-            else:
-                contacts = traj.contacts()
-                columns = [source + "_x", source + "_y", source + "_z"]
-                require(contacts, ["t"] + columns, traj.entry.get("contacts"))
-                torque = traj.per_frame([contacts[c] for c in columns])
-            ax_m.plot(t, np.linalg.norm(torque, axis=1), **style)
-        except Missing as e:
-            problems.append("%s torque: %s" % (traj.label, e))
+        for n, (ax, panel) in enumerate(zip(flat, panels)):
+            kw = dict(style, label=name) if n == 0 else style
+            if panel["series"] in ("launch_distance", "launch_velocity"):
+                ax.plot(t, launch_series(panel, position, velocity, launch), **kw)
+                continue
+            try:
+                if panel["series"] == "body_norm":
+                    values = vectors(body, panel["columns"])
+                else:   # contact_norm: summed over the moving body's contact points per frame
+                    contacts = traj.contacts()
+                    require(contacts, ["t"] + panel["columns"], traj.entry.get("contacts"))
+                    values = traj.per_frame([contacts[c] for c in panel["columns"]])
+                ax.plot(t, np.linalg.norm(values, axis=1), **kw)
+            except Missing as e:
+                problems.append("%s %s: %s" % (traj.label, panel.get("name", panel["label"]), e))
         drawn.append(name)
     if not drawn:
         plt.close(fig)
         raise Missing("; ".join(problems) or "no trajectory")
-    ax_x.set_ylabel("distance along launch direction (m)" if along else "|x - x0| (m)")
-    ax_v.set_ylabel("velocity along launch direction (m/s)" if along else "|v| (m/s)")
-    ax_w.set_ylabel("|omega| (rad/s)")
-    ax_m.set_ylabel(torque_label)
-    for ax in (ax_w, ax_m):
-        ax.set_xlabel("t (s)")
-    for ax in (ax_x, ax_v, ax_w, ax_m):
+    for ax, panel in zip(flat, panels):
+        ax.set_ylabel(panel["label"] if along or "norm_label" not in panel else panel["norm_label"])
         ax.grid(alpha=0.3)
-    ax_v.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, frameon=False,
-                handles=ax_x.get_lines(), labels=drawn)
-    fig.suptitle("%s (%s): the moving body, every code" % (test.capitalize(), model), fontsize=11)
+    for ax in axes[-1]:
+        ax.set_xlabel("t (s)")
+    flat[spec["legend_panel"]].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0,
+                                      frameon=False, handles=flat[0].get_lines(), labels=drawn)
+    fig.suptitle(text(spec["suptitle"], model=model), fontsize=11)
     layout(fig)
-    rel = save(plt, fig, ctx.root, "%s_%s" % (test, model))
-    torque_text = {"body": "the norm of the torque on the body",
-                   "mr": "the norm of the contact's rolling torque (mr)",
-                   "mt": "the norm of the contact's spinning torque (mt)"}[source]
-    caption = ("%s, %s: position and velocity %s, |omega| and %s against time, from the kept (thinned) "
-               "trajectories." % (test, model,
-                                  "along the launch direction" if along else "as norms (no launch velocity)",
-                                  torque_text))
+    rel = save(plt, fig, ctx.root, text(spec["file"], model=model))
+    caption = text(spec["caption"], model=model, along=spec["launch"]["along" if along else "norms"])
     caption += not_drawn(problems)
-    return rel, "%s, %s" % (test.capitalize(), model), caption
+    return rel, text(spec["title"], model=model), caption
 
 
-def plot_cohesion(plt, ctx):
-    """Per model: the normal force f_n . n and the overlap against time, one line per case and code."""
-    trajectories = ctx.trajectories_of("cohesion")
+def contact_values(contacts, panel):
+    """One panel's value per contact row: a column, or the dot product of two column triples."""
+    if "column" in panel:
+        return contacts[panel["column"]]
+    a, b = panel["dot"]
+    return sum(contacts[p] * contacts[q] for p, q in zip(a, b))
+
+
+def contact_columns(panel):
+    return [panel["column"]] if "column" in panel else panel["dot"][0] + panel["dot"][1]
+
+
+def contact_series(plt, ctx, test, spec):
+    """Per model (a row of panels): per-frame contact quantities of the moving body against time, one
+    line per case (colour) and code (line style)."""
+    trajectories = ctx.trajectories_of(test)
+    panels = spec["panels"]
     models = ordered({t.model for t in trajectories}, ctx.styles.models)
     cases = ordered({t.case for t in trajectories}, [t.case for t in trajectories])
     labels = ordered({t.label for t in trajectories}, ctx.index.labels + [t.label for t in trajectories])
@@ -584,57 +609,49 @@ def plot_cohesion(plt, ctx):
 
     case_colours = {c: matplotlib.colormaps["tab10"].colors[k % 10] for k, c in enumerate(cases)}
     code_styles = {l: ["-", "--", ":", "-."][k % 4] for k, l in enumerate(labels)}
-    fig, axes = figure(plt, len(models), 2, 11.0, 1.0 + 2.6 * len(models), sharex=True)
+    fig, axes = figure(plt, len(models), len(panels), 11.0, 1.0 + 2.6 * len(models), sharex=True)
+    columns = [c for panel in panels for c in contact_columns(panel)]
     problems, drawn_any = [], False
     for row, model in enumerate(models):
-        ax_f, ax_o = axes[row][0], axes[row][1]
         for traj in [t for t in trajectories if t.model == model]:
             try:
                 times = traj.frame_times()
-                # f_n . n and the overlap, per frame (summed over points: one for two spheres). f_n is the
-                # whole normal force, cohesion included (docs/report-data.md): f_c is not added again.
-                columns = ["fn_x", "fn_y", "fn_z", "nx", "ny", "nz", "overlap"]
                 contacts = traj.contacts()
                 require(contacts, ["t"] + columns, traj.entry.get("contacts"))
-                normal_force = sum(contacts["fn_" + c] * contacts["n" + c] for c in "xyz")
-                force, overlap = traj.per_frame([normal_force, contacts["overlap"]]).T
+                series = traj.per_frame([contact_values(contacts, p) for p in panels]).T
             except Missing as e:
                 problems.append("%s %s %s: %s" % (model, traj.label, traj.case, e))
                 continue
-            points = int(np.count_nonzero(~np.isnan(force)))
+            points = int(np.count_nonzero(~np.isnan(series[0])))
             style = dict(color=case_colours[traj.case], linestyle=code_styles[traj.label], lw=1.3,
                          marker="." if points <= SPARSE_SERIES else None, markersize=3)
-            ax_f.plot(times, force, **style)
-            ax_o.plot(times, overlap, **style)
+            for ax, values in zip(axes[row], series):
+                ax.plot(times, values, **style)
             drawn_any = True
-        ax_f.set_ylabel("%s\nnormal force f_n . n (N)" % model)
-        ax_o.set_ylabel("overlap (m)")
-        for ax in (ax_f, ax_o):
+        for ax, panel in zip(axes[row], panels):
+            ax.set_ylabel(text(panel["label"], model=model))
+        for ax in axes[row]:
             ax.grid(alpha=0.3)
             ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
     if not drawn_any:
         plt.close(fig)
-        raise Missing("; ".join(problems) or "no cohesion trajectory")
-    axes[-1][0].set_xlabel("t (s)")
-    axes[-1][1].set_xlabel("t (s)")
+        raise Missing("; ".join(problems) or "no %s trajectory" % test)
+    for ax in axes[-1]:
+        ax.set_xlabel("t (s)")
     from matplotlib.lines import Line2D
 
     handles = [Line2D([], [], color=case_colours[c], lw=2) for c in cases]
     handles += [Line2D([], [], color="0.3", linestyle=code_styles[l]) for l in labels]
-    axes[0][1].legend(handles, cases + labels, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0),
-                      borderaxespad=0.0, frameon=False, title="case (colour), code (line)", title_fontsize=7)
-    fig.suptitle("Cohesion: normal force and overlap against time", fontsize=11)
+    axes[0][-1].legend(handles, cases + labels, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0),
+                       borderaxespad=0.0, frameon=False, title=spec["legend_title"], title_fontsize=7)
+    fig.suptitle(spec["suptitle"], fontsize=11)
     layout(fig)
-    rel = save(plt, fig, ctx.root, "cohesion_force_overlap")
-    caption = ("Per model: the normal force (f_n, cohesion included, projected on the contact normal) and the "
-               "overlap of "
-               "the contact against time, one line per case (colour) and code (line style); gaps: no contact.")
-    caption += not_drawn(problems)
-    return [(rel, "Cohesion: normal force and overlap", caption)]
+    rel = save(plt, fig, ctx.root, spec["file"])
+    return [(rel, spec["title"], spec["caption"] + not_drawn(problems))]
 
 
 def spheres_of(traj):
-    """The bodies of a stack that move at some kept frame (the plate never does), in file order."""
+    """The bodies that move at some kept frame (a plate never does), in file order."""
     import numpy as np
 
     out = []
@@ -646,144 +663,134 @@ def spheres_of(traj):
     return out
 
 
-def plot_stack(plt, ctx):
-    """Final z of every sphere per code, and the lateral drift (max over spheres) against time."""
-    import numpy as np
-
-    trajectories = ctx.trajectories_of("stack")
-    fig, axes = figure(plt, 1, 2, 11.0, 4.6)
-    ax_z, ax_d = axes[0][0], axes[0][1]
-    problems, labels, models, names = [], [], [], []
-    drawn = []
+def moving_bodies(ctx, trajectories):
+    """(trajectory, its moving bodies, its bodies) for each that has some, the code labels and models in
+    their first order, and the problems of the others."""
+    problems, labels, models, drawn = [], [], [], []
     for traj in trajectories:
         try:
-            spheres = spheres_of(traj)
             bodies = traj.bodies()
+            moving = spheres_of(traj)
         except Missing as e:
             problems.append("%s %s: %s" % (traj.model, traj.label, e))
             continue
-        if not spheres:
+        if not moving:
             problems.append("%s %s: no moving body" % (traj.model, traj.label))
             continue
-        for s in spheres:
-            if s not in names:
-                names.append(s)
-        drawn.append((traj, spheres, bodies))
+        drawn.append((traj, moving, bodies))
         if traj.label not in labels:
             labels.append(traj.label)
         if traj.model not in models:
             models.append(traj.model)
+    return drawn, labels, models, problems
+
+
+def final_and_spread(plt, ctx, test, spec):
+    """Left: one column of every moving body at the last kept frame, per code and model, side by side.
+    Right: the largest distance of any moving body from the axis of two columns, against time."""
+    import numpy as np
+
+    trajectories = ctx.trajectories_of(test)
+    final, spread = spec["final"], spec["spread"]
+    fig, axes = figure(plt, 1, 2, 11.0, 4.6)
+    ax_z, ax_d = axes[0][0], axes[0][1]
+    drawn, labels, models, problems = moving_bodies(ctx, trajectories)
     if not drawn:
         plt.close(fig)
-        raise Missing("; ".join(problems) or "no stack trajectory")
+        raise Missing("; ".join(problems) or "no %s trajectory" % test)
+    names = []
+    for _, moving, _ in drawn:
+        names += [s for s in moving if s not in names]
     labels = ordered(labels, ctx.index.labels + labels)
     models = ordered(models, list(ctx.styles.models) + models)
     n_series = len(drawn)
-    for k, (traj, spheres, bodies) in enumerate(sorted(drawn, key=lambda d: (labels.index(d[0].label),
-                                                                             models.index(d[0].model)))):
-        offset = (k - (n_series - 1) / 2) * (0.6 / max(n_series, 1))   # side by side around each sphere
-        xs = [names.index(s) + offset for s in spheres]
-        zs = [bodies[s]["z"][-1] for s in spheres]
+    a, b = spread["columns"]
+    for k, (traj, moving, bodies) in enumerate(sorted(drawn, key=lambda d: (labels.index(d[0].label),
+                                                                            models.index(d[0].model)))):
+        offset = (k - (n_series - 1) / 2) * (0.6 / max(n_series, 1))   # side by side around each body
+        xs = [names.index(s) + offset for s in moving]
+        zs = [bodies[s][final["column"]][-1] for s in moving]
         colour = ctx.styles.colour(traj.label)
         ax_z.plot(xs, zs, linestyle="none", marker=ctx.styles.marker(traj.model), color=colour, markersize=5)
-        times = bodies[spheres[0]]["t"]
-        frames = min(len(bodies[s]["t"]) for s in spheres)
-        drift = np.max([np.hypot(bodies[s]["x"][:frames], bodies[s]["y"][:frames]) for s in spheres], axis=0)
+        times = bodies[moving[0]]["t"]
+        frames = min(len(bodies[s]["t"]) for s in moving)
+        distance = np.max([np.hypot(bodies[s][a][:frames], bodies[s][b][:frames]) for s in moving], axis=0)
         times = times[:frames]
-        ax_d.plot(times, drift, color=colour, linestyle=ctx.styles.linestyle(traj.model), lw=1.3)
+        ax_d.plot(times, distance, color=colour, linestyle=ctx.styles.linestyle(traj.model), lw=1.3)
     ax_z.set_xticks(range(len(names)))
     ax_z.set_xticklabels(names)
-    ax_z.set_ylabel("final z (m)")
-    ax_z.set_title("final positions (last kept frame)", fontsize=9)
+    ax_z.set_ylabel(final["label"])
+    ax_z.set_title(final["title"], fontsize=9)
     ax_d.set_xlabel("t (s)")
-    ax_d.set_ylabel("max over spheres of sqrt(x^2 + y^2) (m)")
-    ax_d.set_title("lateral drift", fontsize=9)
+    ax_d.set_ylabel(spread["label"])
+    ax_d.set_title(spread["title"], fontsize=9)
     ax_d.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
     for ax in (ax_z, ax_d):
         ax.grid(alpha=0.3)
     code_model_legend(fig, ax_d, ctx.styles, labels, models)
-    fig.suptitle("Stack: final positions and lateral drift", fontsize=11)
+    fig.suptitle(spec["suptitle"], fontsize=11)
     layout(fig)
-    rel = save(plt, fig, ctx.root, "stack_positions_drift")
-    caption = ("Left: z of each sphere at the last kept frame, per code (colour) and model (marker), side by "
-               "side. Right: the largest lateral distance sqrt(x^2 + y^2) of any sphere from the column's "
-               "axis against time.")
-    caption += not_drawn(problems)
-    return [(rel, "Stack: final positions and lateral drift", caption)]
+    rel = save(plt, fig, ctx.root, spec["file"])
+    return [(rel, spec["title"], spec["caption"] + not_drawn(problems))]
 
 
-def plot_settling(plt, ctx):
-    """A settling bed: the beads' mean and largest speed against time (the settle time of the rows
-    marked), and a side view of the bead centres at the last kept frame."""
+def speeds_and_side_view(plt, ctx, test, spec):
+    """Left: the moving bodies' largest and mean speed against time, a metric's time marked per code.
+    Right: a side view of the bodies' centres at the last kept frame."""
     import numpy as np
 
-    trajectories = ctx.trajectories_of("settling")
-    settle = measured(ctx.index.of("settling", "settle_time"))
+    trajectories = ctx.trajectories_of(test)
+    marked = measured(ctx.index.of(test, spec["time_metric"]))
+    speeds, side = spec["speeds"], spec["side_view"]
     fig, axes = figure(plt, 1, 2, 11.0, 4.6)
     ax_v, ax_bed = axes[0][0], axes[0][1]
-    problems, labels, models = [], [], []
-    for traj in trajectories:
-        try:
-            bodies = traj.bodies()
-            beads = spheres_of(traj)
-        except Missing as e:
-            problems.append("%s %s: %s" % (traj.model, traj.label, e))
-            continue
-        if not beads:
-            problems.append("%s %s: no moving body" % (traj.model, traj.label))
-            continue
+    drawn, labels, models, problems = moving_bodies(ctx, trajectories)
+    across, up = side["columns"]
+    for traj, beads, bodies in drawn:
         frames = min(len(bodies[b]["t"]) for b in beads)
         times = bodies[beads[0]]["t"][:frames]
-        speeds = np.array([np.linalg.norm(vectors(bodies[b], ("vx", "vy", "vz"))[:frames], axis=1) for b in beads])
+        speed = np.array([np.linalg.norm(vectors(bodies[b], ("vx", "vy", "vz"))[:frames], axis=1) for b in beads])
         colour = ctx.styles.colour(traj.label)
         style = ctx.styles.linestyle(traj.model)
-        ax_v.semilogy(times, np.maximum(speeds.max(axis=0), 1e-12), color=colour, linestyle=style, lw=1.3)
-        ax_v.semilogy(times, np.maximum(speeds.mean(axis=0), 1e-12), color=colour, linestyle=style, lw=0.8,
+        ax_v.semilogy(times, np.maximum(speed.max(axis=0), 1e-12), color=colour, linestyle=style, lw=1.3)
+        ax_v.semilogy(times, np.maximum(speed.mean(axis=0), 1e-12), color=colour, linestyle=style, lw=0.8,
                       alpha=0.6)
-        t_settle = settle.get((traj.case, traj.model, traj.label))
-        if t_settle is not None:
-            ax_v.axvline(t_settle, color=colour, lw=0.8, linestyle=":")
-        last = np.array([[bodies[b]["x"][frames - 1], bodies[b]["z"][frames - 1]] for b in beads])
+        at = marked.get((traj.case, traj.model, traj.label))
+        if at is not None:
+            ax_v.axvline(at, color=colour, lw=0.8, linestyle=":")
+        last = np.array([[bodies[b][across][frames - 1], bodies[b][up][frames - 1]] for b in beads])
         ax_bed.plot(last[:, 0], last[:, 1], linestyle="none", marker=ctx.styles.marker(traj.model), color=colour,
                     markersize=4, alpha=0.7)
-        if traj.label not in labels:
-            labels.append(traj.label)
-        if traj.model not in models:
-            models.append(traj.model)
     if not labels:
         plt.close(fig)
-        raise Missing("; ".join(problems) or "no settling trajectory")
-    ax_v.set_xlabel("t (s)")
-    ax_v.set_ylabel("bead speed (m/s)")
-    ax_v.set_title("largest (thick) and mean (thin) bead speed; dotted: settle time", fontsize=9)
-    ax_bed.set_xlabel("x (m)")
-    ax_bed.set_ylabel("z (m)")
+        raise Missing("; ".join(problems) or "no %s trajectory" % test)
+    ax_v.set_xlabel(speeds["x_label"])
+    ax_v.set_ylabel(speeds["label"])
+    ax_v.set_title(speeds["title"], fontsize=9)
+    ax_bed.set_xlabel(side["x_label"])
+    ax_bed.set_ylabel(side["label"])
     ax_bed.set_aspect("equal", adjustable="datalim")
-    ax_bed.set_title("bead centres at the last kept frame (side view)", fontsize=9)
+    ax_bed.set_title(side["title"], fontsize=9)
     for ax in (ax_v, ax_bed):
         ax.grid(alpha=0.3)
     code_model_legend(fig, ax_v, ctx.styles, labels, models)
-    fig.suptitle("Settling: a poured bed comes to rest", fontsize=11)
+    fig.suptitle(spec["suptitle"], fontsize=11)
     layout(fig)
-    rel = save(plt, fig, ctx.root, "settling_speed_bed")
-    caption = ("Left: the beads' largest and mean speed against time, log scale; the dotted line is the settle "
-               "time (kinetic energy below [stop].kinetic_energy), after which the run holds for [stop].hold_time. "
-               "Right: the bead centres at the last kept frame, seen along y.")
-    caption += not_drawn(problems)
-    return [(rel, "Settling: speeds and the settled bed", caption)]
+    rel = save(plt, fig, ctx.root, spec["file"])
+    return [(rel, spec["title"], spec["caption"] + not_drawn(problems))]
 
 
 # ---------------------------------------------------------------------------------------------------
 # Driver
 
-ROW_PLOTS = {"normal_impact": plot_normal_impact, "oblique_impact": plot_oblique_impact}
-TRAJECTORY_PLOTS = {
-    "sliding": lambda plt, ctx: plot_motion(plt, ctx, "sliding"),
-    "rolling": lambda plt, ctx: plot_motion(plt, ctx, "rolling"),
-    "spinning": lambda plt, ctx: plot_motion(plt, ctx, "spinning"),
-    "cohesion": plot_cohesion,
-    "stack": plot_stack,
-    "settling": plot_settling,
+# The layouts a picture spec may name (data/plots.json, docs/report-data.md).
+LAYOUTS = {
+    "value_against_expected": value_against_expected,
+    "metrics_against_metric": metrics_against_metric,
+    "moving_body": moving_body,
+    "contact_series": contact_series,
+    "final_and_spread": final_and_spread,
+    "speeds_and_side_view": speeds_and_side_view,
 }
 
 
@@ -824,6 +831,19 @@ def load_trajectories(root):
     except (OSError, ValueError, AttributeError) as e:
         return [], "data/index.json unreadable: %s" % e
     return [Trajectory(root, e) for e in entries if isinstance(e, dict)], ""
+
+
+def load_specs(root):
+    """{test: [picture spec, ...]} of data/plots.json, or ({}, reason) when there is none."""
+    path = os.path.join(root, "data", "plots.json")
+    if not os.path.isfile(path):
+        return {}, "no data/plots.json: the report's data declares no picture"
+    try:
+        with open(path, encoding="utf-8") as f:
+            entries = json.load(f).get("tests", [])
+        return {e["test"]: e.get("pictures", []) for e in entries}, ""
+    except (OSError, ValueError, AttributeError, KeyError, TypeError) as e:
+        return {}, "data/plots.json unreadable: %s" % e
 
 
 def write_manifest(plots_dir, manifest):
@@ -874,6 +894,7 @@ def main(argv):
         return EXIT_BAD_INVOCATION
 
     trajectories, no_data_reason = load_trajectories(root)
+    specs, no_specs_reason = load_specs(root)
     ctx = Context(root, rows, trajectories, no_data_reason)
     tests = list(ctx.index.tests) + [t.test for t in trajectories if t.test not in ctx.index.tests]
     seen = []
@@ -881,22 +902,25 @@ def main(argv):
         if test in seen:
             continue
         seen.append(test)
-        draw = ROW_PLOTS.get(test) or TRAJECTORY_PLOTS.get(test)
-        if draw is None:
-            ctx.missing(test, "plot.py draws no picture for this test")
+        if not specs.get(test):
+            ctx.missing(test, no_specs_reason or "data/plots.json declares no picture for this test")
             continue
-        try:
-            for rel, title, caption in draw(plt, ctx):
-                ctx.manifest["plots"].append({"test": test, "file": rel, "title": title, "caption": caption})
-        except Missing as e:
-            ctx.missing(test, str(e))
-        except Exception as e:  # a crash in one picture must not stop the others
-            ctx.crashed(test, "the picture", e)
-        finally:
-            plt.close("all")
-            for traj in trajectories:   # each test's data is read once and dropped after its pictures
-                if traj.test == test:
-                    traj.release()
+        for spec in specs[test]:
+            try:
+                draw = LAYOUTS.get(spec.get("layout"))
+                if draw is None:
+                    raise Missing("plot.py has no layout %r (data/plots.json)" % spec.get("layout"))
+                for rel, title, caption in draw(plt, ctx, test, spec):
+                    ctx.manifest["plots"].append({"test": test, "file": rel, "title": title, "caption": caption})
+            except Missing as e:
+                ctx.missing(test, str(e))
+            except Exception as e:  # a crash in one picture must not stop the others
+                ctx.crashed(test, "the picture", e)
+            finally:
+                plt.close("all")
+        for traj in trajectories:   # each test's data is read once and dropped after its pictures
+            if traj.test == test:
+                traj.release()
     write_manifest(plots_dir, ctx.manifest)
     print("plot.py: %d pictures, %d missing -> %s" % (len(ctx.manifest["plots"]), len(ctx.manifest["missing"]),
                                                      os.path.join(plots_dir, "manifest.json")))

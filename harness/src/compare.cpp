@@ -3,8 +3,8 @@
 #include <limits>
 #include <set>
 
-#include "demcheck/analytic/predict.h"
 #include "demcheck/harness/cross_code.h"
+#include "demcheck/harness/kinds.h"
 #include "demcheck/harness/results_io.h"
 
 namespace demcheck {
@@ -31,7 +31,7 @@ void append_note(std::string& note, const std::string& text) {
   note += text;
 }
 
-using Expectations = std::map<std::string, analytic::Expectation>;
+using kinds::Expectations;
 
 // What a set of rows is compared against: the closed forms, or another code's observables.
 struct Against {
@@ -94,7 +94,7 @@ Row run_row(const Scenario& s, const CaseResult& r, const CodeResults& code, con
   return row;
 }
 
-// Sweep-level observables of one model's cases, e.g. the onset of full sliding in test 4.
+// Sweep-level observables of one model's cases, for a kind that has them.
 Observables sweep_observables(const CodeResults& code, NormalModel model) {
   std::vector<const Case*> cases;
   std::vector<const Observables*> observed;
@@ -135,7 +135,7 @@ std::vector<Row> compare_with_analytic(const Scenario& s, const CodeResults& cod
       rows.push_back(run_row(s, r, code, against.reference));
       continue;
     }
-    add_rows(rows, s, *r.source, r.source->label, code, r.observables, analytic::predict(*r.source), against,
+    add_rows(rows, s, *r.source, r.source->label, code, r.observables, kinds::predict(*r.source), against,
              r.run.warnings);
   }
   for (NormalModel model : models_of(s)) {
@@ -144,15 +144,7 @@ std::vector<Row> compare_with_analytic(const Scenario& s, const CodeResults& cod
     std::vector<Case> cases;
     for (const Case& c : s.cases)
       if (c.model == model) cases.push_back(c);
-    // The onset of full sliding and the saturation of omega' are reported beside the rigid-body
-    // threshold angle, never asserted against it (a compliant contact reaches them earlier).
-    Expectations expected;
-    const Expectations predicted = analytic::predict_sweep(cases);
-    auto threshold = predicted.find("threshold_angle_deg");
-    if (threshold != predicted.end())
-      for (const auto& [metric, value] : sweep.values)
-        expected[metric] = {threshold->second.value, "rigid-body threshold " + threshold->second.note};
-    add_rows(rows, s, *first_case_of(s, model), kSweepCase, code, sweep, expected, against, {});
+    add_rows(rows, s, *first_case_of(s, model), kSweepCase, code, sweep, kinds::predict_sweep(cases), against, {});
   }
   apply_expected_divergences(s, rows);
   return rows;
@@ -194,7 +186,7 @@ std::vector<Row> compare_recorded(const Scenario& s, const Case& c, const std::s
   stub.variant = variant;
   std::vector<Row> rows;
   // Only what was recorded is compared: a closed form for a metric the run did not record is no row.
-  Expectations predicted = analytic::predict(c);
+  Expectations predicted = kinds::predict(c);
   for (auto it = predicted.begin(); it != predicted.end();)
     it = recorded.values.count(it->first) ? std::next(it) : predicted.erase(it);
   add_rows(rows, s, c, c.label, stub, recorded, predicted, {"analytic", &s.tolerances}, {});

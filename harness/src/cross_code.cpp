@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <functional>
@@ -14,6 +15,7 @@
 #include "demcheck/bullet/bullet.h"
 #include "demcheck/lammps/lammps.h"
 #include "demcheck/core/subprocess.h"
+#include "demcheck/harness/kinds.h"
 #include "demcheck/yade/yade.h"
 #include "observables_util.h"
 
@@ -26,10 +28,15 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 std::string code_label(const CodeResults& c) { return demcheck::code_label(c.code, c.variant); }
 
 // The observables of a finished run; the trajectory stays only where asked (all: `demcheck run`).
-void finish_case(CaseResult& r, const Case& c, bool keep_all_trajectories = false) {
+void finish_case(CaseResult& r, const Scenario& s, const Case& c, bool keep_all_trajectories = false) {
   r.source = &c;
   if (r.run.status == "ok") r.observables = extract_observables(c, r.run.trajectory);
-  if (!keep_all_trajectories && !keeps_trajectory(c)) r.run.trajectory = Trajectory{};
+  if (!keep_all_trajectories && !kinds::keeps_trajectory(s, c)) r.run.trajectory = Trajectory{};
+}
+
+// The solver's many-body path has no box (ParticleSystem holds spheres and plates).
+bool has_box(const Case& c) {
+  return std::any_of(c.bodies.begin(), c.bodies.end(), [](const BodySpec& b) { return b.shape == Shape::box; });
 }
 
 // The models of a scenario's cases, in their first order: one group (process) each.
@@ -107,21 +114,6 @@ std::vector<ReferenceCode> reference_codes() {
   return codes;
 }
 
-bool compares_trajectory(const Case& c) {
-  switch (c.kind) {
-    case TestKind::sliding:
-    case TestKind::rolling:
-    case TestKind::spinning: return true;
-    case TestKind::normal_impact: return c.label == "e=0.500";
-    default: return false;
-  }
-}
-
-bool keeps_trajectory(const Case& c) {
-  return compares_trajectory(c) || c.kind == TestKind::stack || c.kind == TestKind::cohesion ||
-         c.kind == TestKind::settling;
-}
-
 CodeResults run_reference(const Scenario& s, const ReferenceCode& code, const ReferenceContext& context) {
   CodeResults out;
   out.code = code.name;
@@ -144,7 +136,7 @@ CodeResults run_reference(const Scenario& s, const ReferenceCode& code, const Re
     out.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (std::size_t n = 0; n < indices.size(); ++n) {
       out.results[indices[n]].run = std::move(outputs[n]);
-      finish_case(out.results[indices[n]], s.cases[indices[n]], true);
+      finish_case(out.results[indices[n]], s, s.cases[indices[n]], true);
     }
   }
   return out;
@@ -190,10 +182,9 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
         const Case& c = scenarios[si].cases[k];
         CaseResult& r = matrix[si][0].results[k];
         const auto start = std::chrono::steady_clock::now();
-        r.run = options.many_body_solver && c.kind != TestKind::sliding ? run_solver(c, SolverPath::many_body)
-                                                                        : run_solver(c);
+        r.run = options.many_body_solver && !has_box(c) ? run_solver(c, SolverPath::many_body) : run_solver(c);
         r.run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        finish_case(r, c);
+        finish_case(r, scenarios[si], c);
         if (options.progress) options.progress->done("solver", 1, cost);
         std::lock_guard<std::mutex> lock(time_lock);
         matrix[si][0].wall_seconds += r.run.wall_seconds;
@@ -269,7 +260,7 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
           const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           for (std::size_t n = 0; n < indices.size(); ++n) {
             cr.results[indices[n]].run = std::move(outputs[n]);
-            finish_case(cr.results[indices[n]], sc.cases[indices[n]]);
+            finish_case(cr.results[indices[n]], sc, sc.cases[indices[n]]);
           }
           if (options.progress) options.progress->done(label, indices.size(), cost);
           std::lock_guard<std::mutex> lock(time_lock);
@@ -345,7 +336,7 @@ std::vector<Row> trajectory_divergence(const Scenario& s, const std::vector<Code
         const CaseResult& ra = codes[a].results[k];
         const CaseResult& rb = codes[b].results[k];
         const Case& c = s.cases[k];
-        if (!compares_trajectory(c) || ra.run.status != "ok" || rb.run.status != "ok") continue;
+        if (!kinds::compares_trajectory(s, c) || ra.run.status != "ok" || rb.run.status != "ok") continue;
         if (ra.run.trajectory.frames.empty() || rb.run.trajectory.frames.empty()) continue;
         const int body = obs::moving_body(c);
         Difference position, velocity, spin;

@@ -1,4 +1,4 @@
-// Small trajectory helpers shared by the observable extractors.
+// Small trajectory helpers shared by the observables of the kinds (harness/kinds/<kind>/observe.cpp).
 #pragma once
 
 #include <algorithm>
@@ -119,8 +119,5 @@ Spread torque_spread(const Trajectory& t, int a, int b, double from, double to, 
   s.relative = s.mean != 0.0 ? (hi - lo) / s.mean : kNaN;
   return s;
 }
-
-// observables_settling.cpp: the metrics of a settling bed (see there).
-void settling(const Case& c, const Trajectory& t, Observables& o);
 
 }  // namespace demcheck::obs

@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -15,6 +16,7 @@
 
 #include "demcheck/core/file_io.h"
 #include "demcheck/core/subprocess.h"
+#include "demcheck/harness/kinds.h"
 #include "demcheck/harness/verify.h"
 #include "observables_util.h"
 
@@ -129,7 +131,7 @@ void write_report_data(const std::vector<Scenario>& scenarios, const std::vector
       for (std::size_t k = 0; k < code.results.size() && k < s.cases.size(); ++k) {
         const Case& c = s.cases[k];
         const CaseResult& r = code.results[k];
-        if (!keeps_trajectory(c) || r.run.status != "ok" || r.run.trajectory.frames.empty()) continue;
+        if (!kinds::keeps_trajectory(s, c) || r.run.status != "ok" || r.run.trajectory.frames.empty()) continue;
         const std::string folder = fmt::format("data/{}/{}", file_slug(s.test), file_slug(code_label(code.code, code.variant)));
         const std::string stem = file_slug(std::string(to_string(c.model)) + "_" + c.label);
         const std::string bodies = folder + "/" + stem + ".csv";
@@ -152,6 +154,22 @@ void write_report_data(const std::vector<Scenario>& scenarios, const std::vector
   std::filesystem::create_directories(root / "data");
   write_file_atomically((root / "data" / "index.json").string(),
                         nlohmann::json{{"trajectories", index}}.dump(1) + "\n");
+  write_plot_specs(scenarios, dir);
+}
+
+void write_plot_specs(const std::vector<Scenario>& scenarios, const std::string& dir) {
+  nlohmann::json tests = nlohmann::json::array();
+  std::vector<std::string> seen;
+  for (const Scenario& s : scenarios) {
+    const kinds::Kind* kind = kinds::find(s.kind.name);
+    if (kind == nullptr || kind->pictures == nullptr) continue;
+    if (std::find(seen.begin(), seen.end(), s.test) != seen.end()) continue;  // one test, one set of pictures
+    seen.push_back(s.test);
+    tests.push_back({{"test", s.test}, {"kind", kind->name}, {"pictures", kind->pictures(s.test)}});
+  }
+  const std::filesystem::path data = std::filesystem::path(dir) / "data";
+  std::filesystem::create_directories(data);
+  write_file_atomically((data / "plots.json").string(), nlohmann::json{{"tests", tests}}.dump(1) + "\n");
 }
 
 }  // namespace demcheck

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "demcheck/harness/kinds.h"
 #include "scenario_parts.h"
 
 namespace demcheck {
@@ -17,9 +18,9 @@ namespace {
 
 using namespace scenario_detail;
 
-constexpr std::array<std::string_view, 13> kTopLevelKeys{
+constexpr std::array<std::string_view, 14> kTopLevelKeys{
     "test",  "run",        "gravity",          "materials",            "bodies", "cloud", "stop", "observe",
-    "sweep", "tolerances", "cross_tolerances", "expected_divergences", "notes"};
+    "sweep", "tolerances", "cross_tolerances", "expected_divergences", "notes",  "report"};
 
 toml::table parse_toml(std::string_view text, const Reader& reader) {
   try {
@@ -30,12 +31,13 @@ toml::table parse_toml(std::string_view text, const Reader& reader) {
 }
 
 // Everything of one case but its model and label: [run], [gravity], [materials], [bodies], [cloud],
-// [stop], [observe].
+// [stop], [observe]; and what its kind declares of its cases.
 Case read_case(const Section& root, const TestSection& test, std::vector<NormalModel>& models) {
   Case c;
   c.source_file = root.reader().file();
   c.test = test.name;
   c.kind = test.kind;
+  c.container = kinds::find(test.kind.name)->container;  // read_test accepts registered kinds only
   models = read_run(root, c);
   read_gravity(root, c);
   c.materials = read_materials(root);
@@ -87,6 +89,9 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source_na
   scenario.cross_tolerances = read_tolerances(root, models, "cross_tolerances");
   scenario.expected_divergences = read_expected_divergences(root);
   scenario.notes = read_notes(root);
+  std::vector<std::string> labels;
+  for (const Case& c : per_value) labels.push_back(c.label);
+  scenario.report = read_report(root, labels);
   // Model-major: all sweep values of the first model, then of the next.
   for (NormalModel model : models) {
     for (const Case& base : per_value) {

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "demcheck/solver/insertion.h"
+#include "demcheck/harness/kinds.h"
 #include "scenario_parts.h"
 
 namespace demcheck::scenario_detail {
@@ -86,9 +87,10 @@ void read_cloud(const Section& root, Case& c) {
 void read_stop(const Section& root, Case& c) {
   const auto stop = root.section_if("stop");
   if (!stop) {
-    if (c.kind == TestKind::settling)
-      root.reader().fail(root.line(), "stop", "expected a [stop] table for a settling test (kinetic_energy: when "
-                                              "the bed counts as settled)");
+    const kinds::Kind* kind = kinds::find(c.kind.name);
+    if (kind != nullptr && kind->needs_stop)
+      root.reader().fail(root.line(), "stop", fmt::format("expected a [stop] table for a {} test (kinetic_energy: "
+                                                          "when the bed counts as settled)", kind->name));
     return;
   }
   stop->allow_only(kStopKeys);

@@ -15,7 +15,7 @@ namespace demcheck::scenario_detail {
 
 struct TestSection {
   std::string name;
-  TestKind kind = TestKind::normal_impact;
+  TestKind kind;            // registered (harness/kinds/registry.cpp)
   std::string description;
   std::string case_label;  // used when there is no [sweep]
 };
@@ -32,6 +32,11 @@ std::vector<Tolerance> read_tolerances(const Section& root, const std::vector<No
                                        std::string_view section);
 std::vector<ExpectedDivergence> read_expected_divergences(const Section& root);
 std::map<std::string, std::string> read_notes(const Section& root);
+
+// ---- scenario_report.cpp: [report] ----
+
+// `case_labels` are the labels of the scenario's cases (a choice may only name those).
+ReportChoice read_report(const Section& root, const std::vector<std::string>& case_labels);
 
 // ---- scenario_bodies.cpp: [materials.*], [bodies.*] ----
 

@@ -4,16 +4,12 @@
 #include <algorithm>
 #include <array>
 
+#include "demcheck/harness/kinds.h"
 #include "scenario_parts.h"
 
 namespace demcheck::scenario_detail {
 
 namespace {
-
-constexpr std::array<TestKind, 8> kTestKinds{
-    TestKind::stack,   TestKind::cohesion, TestKind::normal_impact, TestKind::oblique_impact,
-    TestKind::sliding, TestKind::rolling,  TestKind::spinning,      TestKind::settling,
-};
 
 constexpr std::array<std::string_view, 4> kTestKeys{"name", "kind", "description", "case"};
 constexpr std::array<std::string_view, 9> kRunKeys{
@@ -29,12 +25,6 @@ constexpr std::array<std::string_view, 2> kToleranceKinds{"abs", "rel"};
 constexpr IntBound kRecordEvery{1, std::numeric_limits<int>::max()};
 const Vec3 kDefaultGravityDirection{0.0, 0.0, -1.0};
 
-std::vector<std::string_view> test_kind_names() {
-  std::vector<std::string_view> names;
-  for (TestKind k : kTestKinds) names.push_back(to_string(k));
-  return names;
-}
-
 std::vector<std::string_view> model_names(const std::vector<NormalModel>& models) {
   std::vector<std::string_view> names;
   for (NormalModel m : models) names.push_back(to_string(m));
@@ -48,14 +38,14 @@ TestSection read_test(const Section& root, bool has_sweep) {
   test.allow_only(kTestKeys);
   TestSection out;
   out.name = test.string("name");
-  const std::vector<std::string_view> kinds = test_kind_names();
+  const std::vector<std::string_view> kind_names = kinds::names();
   if (test.has("kind")) {
-    out.kind = kTestKinds[test.reader().choice(*test.find("kind"), test.key("kind"), kinds)];
-  } else if (const auto kind = parse_test_kind(out.name)) {
-    out.kind = *kind;
+    out.kind.name = kind_names[test.reader().choice(*test.find("kind"), test.key("kind"), kind_names)];
+  } else if (kinds::find(out.name) != nullptr) {
+    out.kind.name = out.name;
   } else {
     test.fail_missing("kind", fmt::format("{} (test.name \"{}\" is not a test kind)",
-                                          expect_one_of(kinds), out.name));
+                                          expect_one_of(kind_names), out.name));
   }
   out.description = test.text_or("description", "");
   if (has_sweep && test.has("case")) {

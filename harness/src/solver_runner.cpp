@@ -121,9 +121,9 @@ void run_steps(Path& system, const Case& c, RunOutput& out) {
 
 }  // namespace
 
-// A settling bed has too many bodies for System's every-pair loop; everything else runs through it.
+// A bed in a container has too many bodies for System's every-pair loop; everything else runs through it.
 RunOutput run_solver(const Case& c) {
-  return run_solver(c, c.kind == TestKind::settling ? SolverPath::many_body : SolverPath::two_body);
+  return run_solver(c, c.container ? SolverPath::many_body : SolverPath::two_body);
 }
 
 RunOutput run_solver(const Case& c, SolverPath path, int threads) {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "demcheck/analytic/predict.h"
+#include "demcheck/harness/kinds.h"
 #include "demcheck/harness/observables.h"
 #include "demcheck/harness/scenario.h"
 #include "demcheck/harness/verify.h"
@@ -36,7 +36,7 @@ Observables observe(const Case& c) {
   return extract_observables(c, out.trajectory);
 }
 
-double expected(const Case& c, const std::string& metric) { return analytic::predict(c).at(metric).value; }
+double expected(const Case& c, const std::string& metric) { return kinds::predict(c).at(metric).value; }
 
 // Coarse time step of the end-to-end cases: 4x the scenarios' 1e-5 s, still below t_c/15 of every
 // contact here (the shortest, Hertz sphere-sphere at 2 m/s, lasts 16.7 ms: t_c/15 = 1.1e-3 s).

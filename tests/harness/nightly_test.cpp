@@ -134,7 +134,7 @@ TEST(Progress, LineCountsCasesPerCodeAndEstimatesWhatIsLeft) {
 TEST(ReportData, KeptTrajectoryIsThinnedKeepingFirstAndLastFrames) {
   Scenario s = parse_scenario(kSwept, "swept.toml");
   s.test = "rolling";  // a test whose trajectories the report keeps
-  for (Case& c : s.cases) c.kind = TestKind::rolling;
+  for (Case& c : s.cases) c.kind = TestKind{"rolling"};
   std::vector<std::vector<CodeResults>> matrix(1, std::vector<CodeResults>(1));
   CodeResults& code = matrix[0][0];
   code.code = "lammps";

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "demcheck/harness/report.h"
+#include "demcheck/harness/report_data.h"
 #include "demcheck/harness/results_io.h"
 #include "demcheck/core/subprocess.h"
 
@@ -53,6 +54,15 @@ class FixtureCopy {
                                         test->test_suite_name() + "_" + test->name());
     fs::remove_all(path);
     fs::copy(kFixture, path, fs::copy_options::recursive);
+    // What each test's pictures draw, as the registry of kinds declares it (data/plots.json).
+    std::vector<Scenario> scenarios;
+    for (const std::string& t : kFixtureTests) {
+      Scenario s;
+      s.test = t;
+      s.kind = TestKind{t};
+      scenarios.push_back(s);
+    }
+    write_plot_specs(scenarios, path.string());
   }
   ~FixtureCopy() {
     std::error_code ignored;
@@ -381,7 +391,8 @@ TEST(ReportPlots, RowsOnlyWithoutTrajectoryData) {
   SKIP_WITHOUT_MATPLOTLIB();
   const FixtureCopy copy;
   const fs::path& dir = copy.path;
-  fs::remove_all(dir / "data");
+  for (const fs::directory_entry& e : fs::directory_iterator(dir / "data"))  // all but data/plots.json
+    if (e.path().filename() != "plots.json") fs::remove_all(e.path());
   ScopedEnvironment system_python("DEMCHECK_PYTHON", kSystemPython);
   const PlotOutcome plots = draw_plots(dir.string());
   ASSERT_TRUE(plots.drawn) << plots.reason;

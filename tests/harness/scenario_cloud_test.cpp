@@ -70,7 +70,8 @@ TEST(ScenarioCloud, ExpandsIntoSeededNonOverlappingSpheres) {
   const Scenario s = parse_scenario(kBed, "bed.toml");
   ASSERT_EQ(s.cases.size(), 1u);
   const Case& c = s.cases[0];
-  EXPECT_EQ(c.kind, TestKind::settling);
+  EXPECT_EQ(c.kind, TestKind{"settling"});
+  EXPECT_TRUE(c.container);
   ASSERT_EQ(c.bodies.size(), 41u);  // the floor, then the cloud
   EXPECT_EQ(c.bodies[0].name, "floor");
   EXPECT_EQ(c.cloud.first_body, 1u);

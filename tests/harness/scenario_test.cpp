@@ -83,7 +83,7 @@ TEST(ScenarioFull, ScenarioFields) {
   const Scenario s = load_scenario(kFullExample);
   EXPECT_EQ(s.source_file, kFullExample);
   EXPECT_EQ(s.test, "oblique_impact");
-  EXPECT_EQ(s.kind, TestKind::oblique_impact);
+  EXPECT_EQ(s.kind, TestKind{"oblique_impact"});
   EXPECT_EQ(s.description, "Sphere hits a plate at an angle; all three models.");
   // 2..88 step 1 (87 values) and 60..66 step 0.1 (61 values) share 60, 61, ..., 66 (7 values).
   EXPECT_EQ(s.cases.size(), 3u * 141u);
@@ -131,7 +131,7 @@ TEST(ScenarioFull, RunGravityObserve) {
   const Case c = load_scenario(kFullExample).cases.at(0);
   EXPECT_EQ(c.source_file, kFullExample);
   EXPECT_EQ(c.test, "oblique_impact");
-  EXPECT_EQ(c.kind, TestKind::oblique_impact);
+  EXPECT_EQ(c.kind, TestKind{"oblique_impact"});
   EXPECT_EQ(c.tangential, TangentialMode::onestep);
   EXPECT_EQ(c.coulomb_reset, CoulombReset::spring_and_dashpot);
   EXPECT_TRUE(c.no_tension);
@@ -234,7 +234,7 @@ TEST(ScenarioFull, TolerancesAndNotes) {
 
 TEST(ScenarioMinimal, DefaultsApplied) {
   const Scenario s = parse_scenario(kMinimal, "min.toml");
-  EXPECT_EQ(s.kind, TestKind::normal_impact);  // kind defaults to the name
+  EXPECT_EQ(s.kind, TestKind{"normal_impact"});  // kind defaults to the name
   EXPECT_EQ(s.description, "");
   EXPECT_TRUE(s.tolerances.empty());
   EXPECT_TRUE(s.notes.empty());
@@ -275,7 +275,7 @@ TEST(ScenarioMinimal, CaseLabelKindAndGravityDefaults) {
                            "[gravity]\nmagnitude = 2\n";
   const Scenario s = parse_scenario(text, "x.toml");
   EXPECT_EQ(s.test, "my_test");
-  EXPECT_EQ(s.kind, TestKind::sliding);
+  EXPECT_EQ(s.kind, TestKind{"sliding"});
   EXPECT_EQ(s.cases.at(0).label, "v0=5");
   EXPECT_EQ(s.cases.at(0).gravity, Vec3(0, 0, -2));  // default direction [0, 0, -1]
 }
@@ -377,19 +377,6 @@ TEST(ScenarioSweep, IntegerKeysAndArrayElements) {
   EXPECT_EQ(h.cases.at(1).label, "z=0.60");
 }
 
-TEST(ScenarioTestKind, NamesRoundTrip) {
-  const TestKind kinds[] = {TestKind::stack,   TestKind::cohesion, TestKind::normal_impact,
-                            TestKind::oblique_impact, TestKind::sliding, TestKind::rolling,
-                            TestKind::spinning, TestKind::settling};
-  const char* names[] = {"stack", "cohesion", "normal_impact", "oblique_impact",
-                         "sliding", "rolling", "spinning", "settling"};
-  for (int k = 0; k < 8; ++k) {
-    EXPECT_STREQ(to_string(kinds[k]), names[k]);
-    EXPECT_EQ(parse_test_kind(names[k]), kinds[k]);
-  }
-  EXPECT_EQ(parse_test_kind("Stack"), std::nullopt);
-}
-
 // The full example of docs/scenarios.md (the first ```toml block after "## A full example") is a
 // valid file: the reference page cannot drift from the parser.
 TEST(ScenarioDocs, FullExampleParses) {
@@ -457,7 +444,8 @@ TEST(ScenarioErrors, UnknownKey) {
        "you mean radius?"},
       {with_appended("[gravityy]\nmagnitude = 1\n"),
        "bad.toml:27: gravityy: unknown key; expected one of test, run, gravity, materials, bodies, "
-       "cloud, stop, observe, sweep, tolerances, cross_tolerances, expected_divergences, notes; did you mean gravity?"},
+       "cloud, stop, observe, sweep, tolerances, cross_tolerances, expected_divergences, notes, report; did you mean "
+       "gravity?"},
       {edited("dt = 1e-5", "dt = 1e-5\nbanana = 1"),
        "bad.toml:7: run.banana: unknown key; expected one of models, tangential, coulomb_reset, "
        "no_tension, characteristic_velocity, dt, duration, settle_time, record_every"},

@@ -1,4 +1,4 @@
-// A settling bed (TestKind::settling): its observables on hand-built frames, and a small bed poured
+// A settling bed (kind settling): its observables on hand-built frames, and a small bed poured
 // through the solver that settles, stops early and is carried by its box. (A bed this small runs its
 // loops on one thread, see solver/src/parallel.h; ParticleSystem.OneAndTwoThreadsGiveTheSameBits
 // checks the bits with 1500 beads.)
@@ -37,7 +37,8 @@ BodySpec sphere(const std::string& name, double radius, double mass, const Vec3&
 // A 2 x 3 box (floor at z = 0) with two spheres of radius 0.5, masses 1 and 2, g = 10 down.
 Case box_case() {
   Case c;
-  c.kind = TestKind::settling;
+  c.kind = TestKind{"settling"};
+  c.container = true;
   c.gravity = Vec3(0, 0, -10);
   c.stop.enabled = true;
   c.stop.kinetic_energy = 1.0;

@@ -240,8 +240,8 @@ TEST(LammpsMapping, ASettlingBedIsAContainerOfAxisAlignedWalls) {
     if (b.name == "wall_x0") b.normal = Vec3(1.0, 1.0, 0.0);
   EXPECT_NE(unavailable_reason(tilted).find("axis-aligned"), std::string::npos);
   Case not_a_bed = bed;
-  not_a_bed.kind = TestKind::normal_impact;
-  EXPECT_NE(unavailable_reason(not_a_bed).find("settling bed only"), std::string::npos);
+  not_a_bed.container = false;
+  EXPECT_NE(unavailable_reason(not_a_bed).find("in a container only"), std::string::npos);
   Case twisting = bed;
   twisting.materials.at("glass").spinning_friction = 0.1;
   EXPECT_NE(unavailable_reason(twisting).find("twisting"), std::string::npos);
@@ -340,17 +340,17 @@ TEST(LammpsMeasure, DISABLED_Scenarios) {
             continue;
           }
           const Observables o = extract_observables(g[k], out[k].trajectory);
-          if (g[k].kind == TestKind::normal_impact) {
+          if (g[k].kind == TestKind{"normal_impact"}) {
             max_err = std::max(max_err, std::abs(o.values.at("e_out") - g[k].sweep_value));
             continue;
           }
-          if (g[k].kind == TestKind::oblique_impact && g[k].sweep_value < 60.0 && std::fmod(g[k].sweep_value, 10.0) != 0.0)
+          if (g[k].kind == TestKind{"oblique_impact"} && g[k].sweep_value < 60.0 && std::fmod(g[k].sweep_value, 10.0) != 0.0)
             continue;
           std::cout << g[k].label;
           for (const auto& [name, v] : o.values) std::cout << " " << name << "=" << v;
           std::cout << "\n";
         }
-        if (s.kind == TestKind::normal_impact) std::cout << "max |e'-e| = " << max_err << "\n";
+        if (s.kind == TestKind{"normal_impact"}) std::cout << "max |e'-e| = " << max_err << "\n";
       }
     }
   }

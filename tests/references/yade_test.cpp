@@ -209,18 +209,18 @@ TEST(Yade, DISABLED_MeasureAll) {
           continue;
         }
         const Observables o = extract_observables(group[k], runs[k].trajectory);
-        if (s.kind == TestKind::normal_impact) {
+        if (s.kind == TestKind{"normal_impact"}) {
           const double error = std::abs(o.values.at("e_out") - group[k].sweep_value);
           if (error > 1e-3) std::cout << "  " << group[k].label << ": e' = " << o.values.at("e_out") << "\n";
           worst = std::max(worst, error);
           continue;
         }
-        if (s.kind == TestKind::oblique_impact && std::fmod(group[k].sweep_value, 5.0) != 0.0) continue;
+        if (s.kind == TestKind{"oblique_impact"} && std::fmod(group[k].sweep_value, 5.0) != 0.0) continue;
         std::cout << "  " << group[k].label << ":";
         for (const auto& [name, value] : o.values) std::cout << " " << name << "=" << value;
         std::cout << "\n";
       }
-      if (s.kind == TestKind::normal_impact) std::cout << "  max |e'-e| = " << worst << "\n";
+      if (s.kind == TestKind{"normal_impact"}) std::cout << "  max |e'-e| = " << worst << "\n";
     }
   }
 }

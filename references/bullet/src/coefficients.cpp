@@ -71,7 +71,7 @@ PairCoefficients pair_coefficients(const Case& c, int a, int b) {
 }
 
 std::string unavailable_reason(const Case& c) {
-  if (c.kind == TestKind::settling)
+  if (c.container)  // a many-body bed (its kind declares it)
     return "a settling bed is not mapped to Bullet: the adapter steps its rigid world at the DEM time step, and "
            "its 0.6 s run of the 255-body bed of harness/scenarios/8_settling.toml had not ended after 11 minutes (the solver settles it in 4 s)";
   for (const auto& [name, m] : c.materials)

@@ -10,6 +10,7 @@
 #include "demcheck/chrono/chrono.h"
 #include "metrics.h"
 #include "recorded_run.h"
+#include "recorded_tests.h"
 
 namespace demcheck::chrono {
 
@@ -18,11 +19,12 @@ namespace {
 // Two sweep values are one case within this (the scenario parser drops values closer than 1e-9).
 constexpr double kSameSweepValue = 1e-9;
 
-std::vector<const Case*> cases_of(const std::vector<Scenario>& scenarios, TestKind kind) {
+// Our cases of the kind a recorded test was run as: the one place a kind is named here.
+std::vector<const Case*> cases_of(const std::vector<Scenario>& scenarios, const RecordedTest& test) {
   std::vector<const Case*> found;
   for (const Scenario& s : scenarios)
     for (const Case& c : s.cases)
-      if (c.kind == kind) found.push_back(&c);
+      if (c.kind.name == test.kind) found.push_back(&c);
   return found;
 }
 
@@ -50,17 +52,8 @@ std::string label_without_case(const std::vector<const Case*>& cases, const Reco
     }
     if (!run.sweep_value && c->sweep_name.empty()) return c->label;
   }
-  switch (run.kind) {
-    case TestKind::cohesion: return fmt::format("g={:.1f}", *run.sweep_value);
-    case TestKind::normal_impact: return fmt::format("e={:.3f}", *run.sweep_value);
-    case TestKind::oblique_impact: return fmt::format("phi={:.1f}", *run.sweep_value);
-    case TestKind::sliding: return "box v0=5";
-    case TestKind::rolling: return "v0=1";
-    case TestKind::spinning: return "w0=1";
-    case TestKind::stack: return "5 spheres";
-    case TestKind::settling: return "";  // no recorded file (test_of_id has no id for it)
-  }
-  return "";
+  const std::string_view label = run.test->label;
+  return run.sweep_value ? fmt::format(fmt::runtime(label), *run.sweep_value) : std::string(label);
 }
 
 // The row's cells without the given column: equal keys mean "the same run but for that column".
@@ -95,8 +88,9 @@ void flag_repeated_models(const CsvTable& table, std::vector<RecordedCase>& out,
 
 // In the tests where the tangential force acts (4, 5, 6), MultiStep must differ from OneStep, which
 // keeps no memory. A MultiStep row that repeats its OneStep row (t4_seq) shows no memory either.
-void flag_repeated_modes(const CsvTable& table, TestKind kind, std::vector<RecordedCase>& out, std::size_t first) {
-  if (kind != TestKind::oblique_impact && kind != TestKind::sliding && kind != TestKind::rolling) return;
+void flag_repeated_modes(const CsvTable& table, const RecordedTest& test, std::vector<RecordedCase>& out,
+                         std::size_t first) {
+  if (!test.tangential_memory) return;
   const std::size_t mode_column = table.column.at("mode");
   std::map<std::string, std::size_t> seen;
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
@@ -114,15 +108,15 @@ void flag_repeated_modes(const CsvTable& table, TestKind kind, std::vector<Recor
 void read_file(const std::string& path, const std::vector<Scenario>& scenarios, std::vector<RecordedCase>& out) {
   const CsvTable table = read_csv(path);
   const std::string& id = table.header.front();
-  const std::optional<TestKind> kind = test_of_id(id);
-  if (!kind) fail_at(table, 1, "the first column must name the test (t1 .. t7), got \"" + id + "\"");
-  require_columns(table, required_columns(*kind));
-  const std::vector<const Case*> cases = cases_of(scenarios, *kind);
+  const RecordedTest* test = recorded_test(id);
+  if (test == nullptr) fail_at(table, 1, "the first column must name the test (t1 .. t7), got \"" + id + "\"");
+  require_columns(table, required_columns(*test));
+  const std::vector<const Case*> cases = cases_of(scenarios, *test);
   const std::size_t first = out.size();
   for (const CsvRow& row : table.rows) {
     if (row.cells.front() != id)
       fail_at(table, row.line, "first cell \"" + row.cells.front() + "\", expected \"" + id + "\" as in the header");
-    const RecordedRun run = read_run(table, row, *kind);
+    const RecordedRun run = read_run(table, row, *test);
     RecordedMetrics metrics = map_metrics(table, row, run);
     RecordedCase rc;
     rc.model = to_string(run.model);
@@ -131,7 +125,7 @@ void read_file(const std::string& path, const std::vector<Scenario>& scenarios, 
     rc.values = std::move(metrics.values);
     rc.notes = std::move(metrics.notes);
     const Case* c = matching_case(cases, run);
-    rc.test = c != nullptr ? c->test : !cases.empty() ? cases.front()->test : to_string(*kind);
+    rc.test = c != nullptr ? c->test : !cases.empty() ? cases.front()->test : std::string(test->kind);
     rc.case_label = c != nullptr ? c->label : label_without_case(cases, run);
     if (c == nullptr) {
       rc.parameter_mismatches.push_back(fmt::format("no matching case of ours: no {} case {} for model {}", rc.test,
@@ -147,7 +141,7 @@ void read_file(const std::string& path, const std::vector<Scenario>& scenarios, 
     out.push_back(std::move(rc));
   }
   flag_repeated_models(table, out, first);
-  flag_repeated_modes(table, *kind, out, first);
+  flag_repeated_modes(table, *test, out, first);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "recorded_tests.h"
+
 namespace demcheck::chrono {
 
 namespace {
@@ -33,7 +35,9 @@ const char* kOneStepNoMemory =
 const char* kOneStepNoGate =
     "OneStep gives Hooke no rolling or spinning resistance: the contact-duration gate t_col never opens";
 
-void cohesion(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m) {
+}  // namespace
+
+void cohesion_metrics(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m) {
   const std::string& result = cell(t, row, "result");
   if (result != "held" && result != "separated")
     fail_at(t, row.line, "column result: expected held or separated, got \"" + result + "\"");
@@ -45,7 +49,7 @@ void cohesion(const CsvTable& t, const CsvRow& row, const RecordedRun& run, Reco
     note(m, "held", fmt::format("the knife edge m g = F_c: held at a final overlap of {} m", cell(t, row, "final_overlap_m")));
 }
 
-void normal_impact(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m) {
+void normal_impact_metrics(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m) {
   const double e_in = run.settings.restitution;
   m.values["e_out"] = number(t, row, "e_out");
   m.values["max_overlap"] = number(t, row, "max_overlap_m");
@@ -65,7 +69,7 @@ void normal_impact(const CsvTable& t, const CsvRow& row, const RecordedRun& run,
     note(m, "e_out", "Flores's hysteresis damping returns less than e below e = 0.8 (Flores 2011): the model, not a defect");
 }
 
-void oblique_impact(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m) {
+void oblique_impact_metrics(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m) {
   m.values["e_t"] = number(t, row, "e_t");
   m.values["omega_out"] = number(t, row, "omega_out");
   m.values["e_n"] = number(t, row, "e_n");
@@ -77,7 +81,7 @@ void oblique_impact(const CsvTable& t, const CsvRow& row, const RecordedRun& run
     for (const char* metric : {"e_t", "omega_out"}) note(m, metric, kOneStepNoMemory + consequence);
 }
 
-void sliding(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m) {
+void sliding_metrics(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m) {
   const double stop = number(t, row, "t_stop_s");
   if (stop == kDidNotStop) {
     m.values["distance"] = number(t, row, "dist_final_m");
@@ -95,7 +99,7 @@ void sliding(const CsvTable& t, const CsvRow& row, const RecordedRun& run, Recor
     note(m, "distance", "a sphere with its rotation locked, not our box: one contact point, no corner history");
 }
 
-void rolling(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m) {
+void rolling_metrics(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m) {
   m.values["slip_end_time"] = number(t, row, "t_slip_end_s");
   m.values["slip_end_speed"] = number(t, row, "v_slip_end");
   std::string why;
@@ -117,7 +121,7 @@ void rolling(const CsvTable& t, const CsvRow& row, const RecordedRun& run, Recor
                       "slip-end columns (t_slip_end_s, v_slip_end), which suggests another slip-end criterion");
 }
 
-void spinning(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m) {
+void spinning_metrics(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m) {
   const double torque = number(t, row, "torque_meas_Nm");
   m.values["spin_torque_mean"] = std::abs(torque);
   m.values["static_overlap"] = number(t, row, "overlap_m");
@@ -139,41 +143,15 @@ void spinning(const CsvTable& t, const CsvRow& row, const RecordedRun& run, Reco
   stop_value(m, "spin_stop_time", number(t, row, "t_stop_s"), why);
 }
 
-}  // namespace
-
-std::vector<std::string> required_columns(TestKind kind) {
-  std::vector<std::string> common = {"backend", "model", "mode", "e_in"};
-  std::vector<std::string> own;
-  switch (kind) {
-    case TestKind::stack:
-    case TestKind::settling: break;
-    case TestKind::cohesion: own = {"adhesion_N", "pull_N", "final_overlap_m", "result"}; break;
-    case TestKind::normal_impact: own = {"e_out", "t_contact_s", "max_overlap_m", "contacts_at_end"}; break;
-    case TestKind::oblique_impact: own = {"phi_deg", "e_t", "omega_out", "e_n"}; break;
-    case TestKind::sliding: own = {"shape", "t_stop_s", "dist_at_stop_m", "dist_final_m", "final_vx"}; break;
-    case TestKind::rolling:
-      own = {"mu_r", "t_slip_end_s", "v_slip_end", "t_stop_s", "dist_stop_m", "vx_at_2s"};
-      break;
-    case TestKind::spinning:
-      own = {"plateT", "overlap_m", "rc_flat_m", "rc_chrono_m", "torque_meas_Nm", "torque_flat_Nm", "t_stop_s"};
-      break;
-  }
-  common.insert(common.end(), own.begin(), own.end());
-  return common;
+std::vector<std::string> required_columns(const RecordedTest& test) {
+  std::vector<std::string> columns = {"backend", "model", "mode", "e_in"};
+  columns.insert(columns.end(), test.columns.begin(), test.columns.end());
+  return columns;
 }
 
 RecordedMetrics map_metrics(const CsvTable& table, const CsvRow& row, const RecordedRun& run) {
   RecordedMetrics m;
-  switch (run.kind) {
-    case TestKind::stack:
-    case TestKind::settling: break;  // no recorded file: nothing to map
-    case TestKind::cohesion: cohesion(table, row, run, m); break;
-    case TestKind::normal_impact: normal_impact(table, row, run, m); break;
-    case TestKind::oblique_impact: oblique_impact(table, row, run, m); break;
-    case TestKind::sliding: sliding(table, row, run, m); break;
-    case TestKind::rolling: rolling(table, row, run, m); break;
-    case TestKind::spinning: spinning(table, row, run, m); break;
-  }
+  if (run.test->metrics != nullptr) run.test->metrics(table, row, run, m);
   return m;
 }
 

@@ -16,9 +16,19 @@ struct RecordedMetrics {
   std::map<std::string, std::string> notes;
 };
 
-// The columns each test's file must have (checked once per file).
-std::vector<std::string> required_columns(TestKind kind);
+// The columns a test's file must have (checked once per file): the common ones and the test's own.
+std::vector<std::string> required_columns(const RecordedTest& test);
 
+// The row's metrics under our names, by its test (recorded_tests.h).
 RecordedMetrics map_metrics(const CsvTable& table, const CsvRow& row, const RecordedRun& run);
+
+// One per recorded test that records metrics, named in recorded_tests.cpp.
+using MapMetrics = void (*)(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m);
+void cohesion_metrics(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m);
+void normal_impact_metrics(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m);
+void oblique_impact_metrics(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m);
+void sliding_metrics(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m);
+void rolling_metrics(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m);
+void spinning_metrics(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m);
 
 }  // namespace demcheck::chrono

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "recorded_run.h"
+#include "recorded_tests.h"
 
 namespace demcheck::chrono {
 
@@ -34,8 +35,7 @@ NormalModel model_of(const CsvTable& table, const CsvRow& row) {
 
 // File-name parts after "tN_backend" that the row's own columns do not already explain
 // ("t4_mc_e0.9.csv" -> "e0.9", "t6_mc_v2.csv" -> "v2"); tests 5 and 7 name their extras by content.
-std::string file_qualifier(const CsvTable& table, TestKind kind) {
-  if (kind == TestKind::sliding || kind == TestKind::spinning) return "";
+std::string file_qualifier(const CsvTable& table) {
   const std::string stem = std::filesystem::path(table.file_name).stem().string();
   std::size_t at = stem.find('_');
   if (at == std::string::npos) return "";
@@ -45,19 +45,66 @@ std::string file_qualifier(const CsvTable& table, TestKind kind) {
 
 }  // namespace
 
-std::optional<TestKind> test_of_id(const std::string& id) {
-  static const std::map<std::string, TestKind> ids = {
-      {"t1", TestKind::stack},          {"t2", TestKind::cohesion}, {"t3", TestKind::normal_impact},
-      {"t4", TestKind::oblique_impact}, {"t5", TestKind::sliding},  {"t6", TestKind::rolling},
-      {"t7", TestKind::spinning}};
-  const auto it = ids.find(id);
-  return it == ids.end() ? std::nullopt : std::optional<TestKind>(it->second);
+void cohesion_settings(const CsvTable& table, const CsvRow& row, RecordedRun& run, std::string&) {
+  RecordedSettings& s = run.settings;
+  s.cohesion_force = number(table, row, "adhesion_N");
+  s.gravity = number(table, row, "pull_N") / s.mass;  // the pull on the 1 kg sphere as our g
+  run.sweep_value = s.gravity;
 }
 
-RecordedRun read_run(const CsvTable& table, const CsvRow& row, TestKind kind) {
+void normal_impact_settings(const CsvTable&, const CsvRow&, RecordedRun& run, std::string&) {
+  RecordedSettings& s = run.settings;
+  s.speed = kImpactSpeed;
+  s.gravity = 0.0;
+  s.characteristic_velocity = kImpactCharacteristicVelocity;
+  run.sweep_value = s.restitution;
+}
+
+void oblique_impact_settings(const CsvTable& table, const CsvRow& row, RecordedRun& run, std::string&) {
+  RecordedSettings& s = run.settings;
+  s.friction = kObliqueFriction;
+  s.speed = kObliqueNormalSpeed;
+  s.angle_deg = number(table, row, "phi_deg");
+  s.gravity = 0.0;
+  s.plate = true;
+  run.sweep_value = s.angle_deg;
+}
+
+void sliding_settings(const CsvTable& table, const CsvRow& row, RecordedRun& run, std::string& qualifier) {
+  RecordedSettings& s = run.settings;
+  s.friction = kSlidingFriction;
+  s.speed = kSlidingSpeed;
+  s.gravity = kStandardGravity;
+  s.plate = true;
+  s.shape = cell(table, row, "shape");
+  if (s.shape != "box" && s.shape != "sphere_norot")
+    fail_at(table, row.line, "column shape: expected box or sphere_norot, got \"" + s.shape + "\"");
+  if (s.shape == "sphere_norot") qualifier = "sphere no rotation";
+}
+
+void rolling_settings(const CsvTable& table, const CsvRow& row, RecordedRun& run, std::string&) {
+  RecordedSettings& s = run.settings;
+  s.friction = kRollingFriction;
+  s.rolling_friction = number(table, row, "mu_r");
+  s.speed = kRollingSpeed;
+  s.gravity = kStandardGravity;
+  s.plate = true;
+}
+
+void spinning_settings(const CsvTable& table, const CsvRow& row, RecordedRun& run, std::string& qualifier) {
+  RecordedSettings& s = run.settings;
+  s.spinning_friction = kSpinningFriction;
+  s.spin = kSpinningSpeed;
+  s.gravity = kStandardGravity;
+  s.plate = true;
+  s.plate_thickness = number(table, row, "plateT");
+  qualifier = fmt::format("plate {} m", s.plate_thickness);
+}
+
+RecordedRun read_run(const CsvTable& table, const CsvRow& row, const RecordedTest& test) {
   RecordedRun run;
   run.source = table.file_name + ":" + std::to_string(row.line);
-  run.kind = kind;
+  run.test = &test;
   run.backend = cell(table, row, "backend");
   if (run.backend != "mc" && run.backend != "seq")
     fail_at(table, row.line, "column backend: expected mc or seq, got \"" + run.backend + "\"");
@@ -70,55 +117,8 @@ RecordedRun read_run(const CsvTable& table, const CsvRow& row, TestKind kind) {
   s.restitution = number(table, row, "e_in");
   s.onestep = run.mode == "OneStep";
   s.clips_tension = run.backend == "seq";
-  std::string qualifier = file_qualifier(table, kind);
-  switch (kind) {
-    case TestKind::stack:
-    case TestKind::settling: break;
-    case TestKind::cohesion:
-      s.cohesion_force = number(table, row, "adhesion_N");
-      s.gravity = number(table, row, "pull_N") / s.mass;  // the pull on the 1 kg sphere as our g
-      run.sweep_value = s.gravity;
-      break;
-    case TestKind::normal_impact:
-      s.speed = kImpactSpeed;
-      s.gravity = 0.0;
-      s.characteristic_velocity = kImpactCharacteristicVelocity;
-      run.sweep_value = s.restitution;
-      break;
-    case TestKind::oblique_impact:
-      s.friction = kObliqueFriction;
-      s.speed = kObliqueNormalSpeed;
-      s.angle_deg = number(table, row, "phi_deg");
-      s.gravity = 0.0;
-      s.plate = true;
-      run.sweep_value = s.angle_deg;
-      break;
-    case TestKind::sliding:
-      s.friction = kSlidingFriction;
-      s.speed = kSlidingSpeed;
-      s.gravity = kStandardGravity;
-      s.plate = true;
-      s.shape = cell(table, row, "shape");
-      if (s.shape != "box" && s.shape != "sphere_norot")
-        fail_at(table, row.line, "column shape: expected box or sphere_norot, got \"" + s.shape + "\"");
-      if (s.shape == "sphere_norot") qualifier = "sphere no rotation";
-      break;
-    case TestKind::rolling:
-      s.friction = kRollingFriction;
-      s.rolling_friction = number(table, row, "mu_r");
-      s.speed = kRollingSpeed;
-      s.gravity = kStandardGravity;
-      s.plate = true;
-      break;
-    case TestKind::spinning:
-      s.spinning_friction = kSpinningFriction;
-      s.spin = kSpinningSpeed;
-      s.gravity = kStandardGravity;
-      s.plate = true;
-      s.plate_thickness = number(table, row, "plateT");
-      qualifier = fmt::format("plate {} m", s.plate_thickness);
-      break;
-  }
+  std::string qualifier = test.file_qualifier ? file_qualifier(table) : "";
+  if (test.settings != nullptr) test.settings(table, row, run, qualifier);
   run.variant = run.backend + "/" + run.mode + (qualifier.empty() ? "" : "/" + qualifier);
   return run;
 }

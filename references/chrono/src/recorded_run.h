@@ -14,6 +14,8 @@
 
 namespace demcheck::chrono {
 
+struct RecordedTest;  // recorded_tests.h
+
 constexpr double kNotRecorded = std::numeric_limits<double>::quiet_NaN();
 
 // The recorded run's parameters. NaN = the run does not say (then nothing is compared).
@@ -43,7 +45,7 @@ struct RecordedSettings {
 
 struct RecordedRun {
   std::string source;                  // "t3_mc.csv:12"
-  TestKind kind = TestKind::normal_impact;
+  const RecordedTest* test = nullptr;  // which recorded test (recorded_tests.h)
   std::string backend;                 // "mc" | "seq"
   std::string mode;                    // "OneStep" | "MultiStep"
   NormalModel model = NormalModel::hooke;
@@ -53,10 +55,18 @@ struct RecordedRun {
 };
 
 // Parses the identifying cells and the parameters of one row (errors name file and line).
-RecordedRun read_run(const CsvTable& table, const CsvRow& row, TestKind kind);
+RecordedRun read_run(const CsvTable& table, const CsvRow& row, const RecordedTest& test);
 
-// "t3" -> normal_impact, ... (SPEC 7 numbering); nullopt for anything else.
-std::optional<TestKind> test_of_id(const std::string& id);
+// What one recorded test's rows say of their run beyond the common columns: the settings the file
+// does not record (data/README.md), the sweep value, and the variant's qualifier (preset to the
+// file-name qualifier where the test uses it). One per test, named in recorded_tests.cpp.
+using ReadSettings = void (*)(const CsvTable& table, const CsvRow& row, RecordedRun& run, std::string& qualifier);
+void cohesion_settings(const CsvTable& table, const CsvRow& row, RecordedRun& run, std::string& qualifier);
+void normal_impact_settings(const CsvTable& table, const CsvRow& row, RecordedRun& run, std::string& qualifier);
+void oblique_impact_settings(const CsvTable& table, const CsvRow& row, RecordedRun& run, std::string& qualifier);
+void sliding_settings(const CsvTable& table, const CsvRow& row, RecordedRun& run, std::string& qualifier);
+void rolling_settings(const CsvTable& table, const CsvRow& row, RecordedRun& run, std::string& qualifier);
+void spinning_settings(const CsvTable& table, const CsvRow& row, RecordedRun& run, std::string& qualifier);
 
 // Where the recorded run differs from our case, one line each ("e: recorded 0.9, our case 1").
 // `defining` is set when a difference is in the scenario itself (e, mu, speeds, g, shape, cohesion)

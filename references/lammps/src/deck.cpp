@@ -196,11 +196,11 @@ void write_block(std::ostringstream& deck, const std::vector<Case>& group, const
 }
 
 // A case of several plates (deck.cpp maps it as a container: a fix wall/gran per plate on every atom,
-// no wall contact dumped): a settling bed, whose observables read positions, velocities and spins
-// only, and the sphere pairs (no contact torques, no sphere-plate contacts).
+// no wall contact dumped): a bed in a container (Case::container), whose observables read positions,
+// velocities and spins only, and the sphere pairs (no contact torques, no sphere-plate contacts).
 std::string container_unavailable_reason(const Case& c) {
-  if (c.kind != TestKind::settling)
-    return "more than one plate is mapped for a settling bed only (its wall contacts are not dumped)";
+  if (!c.container)
+    return "more than one plate is mapped for a bed in a container only (its wall contacts are not dumped)";
   if (c.settle_time > 0.0 || c.gravity_start > 0.0) return "a settling bed with [settle] or a delayed gravity is not mapped";
   for (const BodySpec& b : c.bodies)
     if (b.shape == Shape::plate && b.normal.normalized().cwiseAbs().maxCoeff() != 1.0)

@@ -13,7 +13,7 @@
 namespace demcheck {
 
 // Feature names, one per thing a case may use (case_features):
-//   kind:<test kind>           the test kind (to_string(TestKind))
+//   kind:<test kind>           the test kind, by its registered name
 //   normal:<model>             the normal force model
 //   tangential:<mode>          the tangential history mode
 //   coulomb_reset:<rule>       what the Coulomb clip does to the stored displacement

@@ -14,13 +14,15 @@
 
 namespace demcheck {
 
-// The seven two-body tests of SPEC section 7, and a many-body bed settling in a container (SPEC 8:
-// the piling test's bed before its gate opens). `kind` selects the observables and closed forms.
-enum class TestKind { stack, cohesion, normal_impact, oblique_impact, sliding, rolling, spinning, settling };
+// A test kind, by the name it is registered under (harness/kinds/registry.cpp): "normal_impact", ...
+// What a kind observes, predicts, keeps and draws lives in its folder harness/kinds/<name>/; a code
+// sees only this name (its allow-list, capabilities.h) and the data of the Case.
+struct TestKind {
+  std::string name;
+  friend bool operator==(const TestKind&, const TestKind&) = default;
+};
 
-const char* to_string(TestKind k);
-// "stack", "cohesion", ... -> TestKind (the inverse of to_string(TestKind)); nullopt otherwise.
-std::optional<TestKind> parse_test_kind(std::string_view name);
+inline const std::string& to_string(const TestKind& k) { return k.name; }
 
 struct BodySpec {
   std::string name;
@@ -83,7 +85,10 @@ struct CloudParams {
 struct Case {
   std::string source_file;         // scenario file it came from
   std::string test;                // results.json "test", e.g. "normal_impact"
-  TestKind kind = TestKind::normal_impact;
+  TestKind kind;                   // [test] kind
+  bool container = false;          // a bed of many bodies in a container of plates (declared by its
+                                   // kind): its observables read the bodies' states and the sphere
+                                   // pairs, never a wall contact; the solver runs it on its many-body path
   std::string label;               // results.json "case", e.g. "e=0.50"
   std::string sweep_name;          // e.g. "e" (empty if no sweep)
   double sweep_value = 0.0;
@@ -120,16 +125,37 @@ struct ExpectedDivergence {
   std::string reason;
 };
 
+// A choice of a scenario's cases by their labels: every case, or those listed (none when empty).
+struct CaseChoice {
+  bool all = false;
+  std::vector<std::string> labels{};
+};
+
+inline bool chooses(const CaseChoice& choice, const std::string& label) {
+  if (choice.all) return true;
+  for (const std::string& l : choice.labels)
+    if (l == label) return true;
+  return false;
+}
+
+// [report]: whose trajectories the report keeps for its pictures, and compares between codes.
+// Unset: the default of the scenario's kind (harness/kinds/<kind>/kind.cpp).
+struct ReportChoice {
+  std::optional<CaseChoice> keep_trajectories;
+  std::optional<CaseChoice> compare_trajectories;
+};
+
 struct Scenario {
   std::string source_file;
   std::string test;
-  TestKind kind = TestKind::normal_impact;
+  TestKind kind;
   std::string description;
   std::vector<Case> cases;         // models x sweep values, in file order
   std::vector<Tolerance> tolerances;        // against the closed forms
   std::vector<Tolerance> cross_tolerances;  // one code against another (same metric, same case)
   std::vector<ExpectedDivergence> expected_divergences;
   std::map<std::string, std::string> notes;  // metric -> explanation written in the file
+  ReportChoice report;
 };
 
 }  // namespace demcheck

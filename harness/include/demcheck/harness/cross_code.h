@@ -27,12 +27,6 @@ struct CodeResults {
 // The codes of the table, in column order: the solver first, then the reference registry.
 std::vector<ReferenceCode> reference_codes();
 
-// Whether the trajectories of a case are compared between codes (tests 5, 6, 7 and the test 3
-// contact at e = 0.5), and whether they are kept at all: those, plus tests 1 and 2 for the report's
-// pictures. The rest are dropped once their observables are extracted.
-bool compares_trajectory(const Case& c);
-bool keeps_trajectory(const Case& c);
-
 struct MatrixOptions {
   int threads = 1;
   std::string work_dir;              // reference codes' inputs and logs go below this
@@ -67,7 +61,8 @@ std::vector<Row> compare_recorded(const Scenario& s, const Case& c, const std::s
                                   const Observables* solver, const std::string& note);
 
 // Max and RMS difference of the moving body's position, velocity and angular velocity between every
-// two codes, on the cases whose trajectories were kept, aligned on the first code's frame times.
+// two codes, on the cases whose trajectories are compared (kinds::compares_trajectory), aligned on the
+// first code's frame times.
 std::vector<Row> trajectory_divergence(const Scenario& s, const std::vector<CodeResults>& codes);
 
 // Rows that fail and match one of the scenario's [expected_divergences] become "expected_divergence"

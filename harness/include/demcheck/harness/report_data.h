@@ -32,8 +32,12 @@ std::string source_commit();
 void write_run_json(const RunInfo& info, const std::vector<Row>& rows, const std::string& dir);
 
 // DIR/data/index.json and DIR/data/<test>/<code>/<model>_<case>{,_contacts}.csv for every case whose
-// trajectory was kept (keeps_trajectory) by every code that ran it.
+// trajectory was kept (kinds::keeps_trajectory) by every code that ran it; and DIR/data/plots.json.
 void write_report_data(const std::vector<Scenario>& scenarios, const std::vector<std::vector<CodeResults>>& matrix,
                        const std::string& dir);
+
+// DIR/data/plots.json: what reports/plot.py draws for each test, as its kind declares it (the first
+// scenario of a test names its kind).
+void write_plot_specs(const std::vector<Scenario>& scenarios, const std::string& dir);
 
 }  // namespace demcheck

@@ -1,14 +1,16 @@
-// Observables of a settling bed (TestKind::settling): a cloud of spheres poured into a container of
-// plates, run until its kinetic energy is below [stop].kinetic_energy. Computed from the frames alone,
-// so that any code that records bodies' positions, velocities and total forces is measured the same.
+// Computed from the frames alone, so that any code that records bodies' positions, velocities and
+// total forces is measured the same (docs/physics.md sec. 8.3).
 #include <fmt/format.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "observables_util.h"
+#include "settling.h"
 
-namespace demcheck::obs {
+namespace demcheck::kinds::settling {
+
+using obs::kNaN;
 
 namespace {
 
@@ -55,7 +57,7 @@ double cross_section(const Case& c, const Vec3& up) {
   return kNaN;
 }
 
-// The mean container load over the hold window (see settling() below) into o.
+// The mean container load over the hold window (see observe() below) into o.
 void container_load(const Case& c, const Trajectory& t, std::size_t settled, double mass, const Vec3& up,
                     Observables& o) {
   const char* key = "container_load_ratio";
@@ -106,7 +108,7 @@ void container_load(const Case& c, const Trajectory& t, std::size_t settled, dou
 // packing_fraction    sphere volume over cross-section x bed_height (a box container only)
 // coordination_number sphere-sphere contacts per sphere in the last frame, 2 C / N
 // escaped             spheres whose centre is behind some plate in the last frame (0 for a container that holds)
-void settling(const Case& c, const Trajectory& t, Observables& o) {
+void observe(const Case& c, const Trajectory& t, Observables& o) {
   const Frame& last = t.frames.back();
   const double g = c.gravity.norm();
   const Vec3 up = g > 0.0 ? Vec3(-c.gravity / g) : Vec3(Vec3::UnitZ());
@@ -150,4 +152,4 @@ void settling(const Case& c, const Trajectory& t, Observables& o) {
   o.values["escaped"] = static_cast<double>(escaped);
 }
 
-}  // namespace demcheck::obs
+}  // namespace demcheck::kinds::settling

@@ -1,0 +1,51 @@
+#include <algorithm>
+
+#include "normal_impact.h"
+#include "observables_util.h"
+
+namespace demcheck::kinds::normal_impact {
+
+using obs::kNaN;
+
+// docs/physics.md sec. 7.3: e' = -(v_j' - v_i') . n0 / ((v_j - v_i) . n0), n0 the initial line of
+// centres, the "after" state being the last frame: free flight once the bodies have separated (the
+// run lasts past the contact). If they still overlap at the end, e' is the residual separation speed
+// (~0 for e = 0). This needs no recorded contact frame, so a rigid code whose impact lasts less than
+// one recorded frame is measured the same way. The contact time and the maximum overlap come from the
+// gap |x_j - x_i| - r_i - r_j over the frames, its two zero crossings interpolated linearly.
+void observe(const Case& c, const Trajectory& t, Observables& o) {
+  const int i = 0, j = 1;
+  const double radii = c.bodies[i].radius + c.bodies[j].radius;
+  const Frame& first = t.frames.front();
+  const Frame& last = t.frames.back();
+  const Vec3 line = (first.bodies[j].position - first.bodies[i].position).normalized();
+  auto approach = [&](const Frame& f) { return (f.bodies[j].velocity - f.bodies[i].velocity).dot(line); };
+  auto gap = [&](const Frame& f) { return (f.bodies[j].position - f.bodies[i].position).norm() - radii; };
+  if (gap(last) > 0.0 && approach(last) <= 0.0) {
+    o.values["e_out"] = kNaN;
+    o.notes["e_out"] = "the bodies never touched";
+    return;
+  }
+  o.values["e_out"] = -approach(last) / approach(first);
+  if (gap(last) <= 0.0) o.notes["e_out"] = "contact still open at the end of the run: residual separation speed";
+  std::size_t begin = t.frames.size(), end = t.frames.size();
+  double max_overlap = 0.0;
+  for (std::size_t k = 0; k < t.frames.size(); ++k) {
+    const double g = gap(t.frames[k]);
+    if (g <= 0.0 && begin == t.frames.size()) begin = k;
+    if (g > 0.0 && begin < t.frames.size() && end == t.frames.size()) end = k;
+    if (begin < t.frames.size() && end == t.frames.size()) max_overlap = std::max(max_overlap, -g);
+  }
+  o.values["max_overlap"] = max_overlap;
+  if (begin > 0 && begin < t.frames.size() && end < t.frames.size()) {
+    const double start = obs::zero_crossing(t.frames[begin - 1], t.frames[begin], gap);
+    const double stop = obs::zero_crossing(t.frames[end - 1], t.frames[end], gap);
+    o.values["contact_time"] = stop - start;
+  } else {
+    o.values["contact_time"] = kNaN;
+    o.notes["contact_time"] = begin == t.frames.size() ? "no recorded frame with the bodies overlapping"
+                                                        : "the contact did not end within the run";
+  }
+}
+
+}  // namespace demcheck::kinds::normal_impact

@@ -1,0 +1,35 @@
+#include <cmath>
+
+#include "demcheck/analytic/case_values.h"
+#include "normal_impact.h"
+
+namespace demcheck::kinds::normal_impact {
+
+using namespace analytic;
+
+// docs/physics.md sec. 7.3: Hooke and Hertz return the input e; the elastic Hertz contact (e = 1)
+// also has its duration and largest overlap in closed form.
+Expectations predict(const Case& c) {
+  const BodySpec& i = moving_body(c);
+  const BodySpec& j = partner_of(c, i);
+  const Pair p = pair_of(c, i, j);
+  Expectations out;
+  std::string note = "e' = e (P-eq two_body_cor_b, SPEC 7 test 3)";
+  if (c.model == NormalModel::flores) note += "; Flores deviates below e = 0.8 by design";
+  out["e_out"] = {p.restitution, note};
+  if (c.model != NormalModel::hertz || p.restitution != 1.0) return out;
+  // Relative impact speed along the line of centres (or the plate normal).
+  const Vec3 line = j.shape == Shape::plate ? j.normal.normalized()
+                                            : Vec3((j.position - i.position).normalized());
+  const double impact_speed = std::abs((i.velocity - j.velocity).dot(line));
+  if (impact_speed <= 0.0) return out;
+  out["contact_time"] = {
+      hertz_contact_time(p.effective_mass, p.effective_radius, p.effective_young, impact_speed),
+      "Hertz contact time 2.87 (M^2/(R E*^2 v))^(1/5), k_n of P-eq app_hertz"};
+  out["max_overlap"] = {
+      hertz_max_overlap(p.effective_mass, p.effective_radius, p.effective_young, impact_speed),
+      "Hertz (15 M v^2 / (16 E* sqrt(R)))^(2/5), k_n of P-eq app_hertz"};
+  return out;
+}
+
+}  // namespace demcheck::kinds::normal_impact

@@ -1,0 +1,71 @@
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "oblique_impact.h"
+#include "observables_util.h"
+
+namespace demcheck::kinds::oblique_impact {
+
+using obs::kNaN;
+
+// docs/physics.md sec. 7.4, eq. 76: e_t = v_t' . t0 / |v_t0| of the centre (Wu et al. 2003), e_n
+// likewise along the plate normal, omega' = |w'|; slid_throughout = 1 if the Coulomb clip was active
+// at every recorded step of the contact (record_every = 1 makes that every step).
+void observe(const Case& c, const Trajectory& t, Observables& o) {
+  const int body = obs::moving_body(c);
+  const int plate = obs::plate_body(c);
+  const Vec3 up = c.bodies[plate].normal.normalized();
+  const Vec3 v0 = t.frames.front().bodies[body].velocity;
+  const Vec3 v0_t = v0 - v0.dot(up) * up;
+  const double v0_n = std::abs(v0.dot(up));
+  o.values["phi_deg"] = std::atan2(v0_t.norm(), v0_n) * 180.0 / obs::kPi;
+  const obs::ContactSpan span = obs::contact_span(t, body, plate);
+  if (!span.began || !span.ended) {
+    for (const char* m : {"e_t", "e_n", "omega_out", "slid_throughout"}) {
+      o.values[m] = kNaN;
+      o.notes[m] = span.began ? "the contact did not end within the run" : "the sphere never touched the plate";
+    }
+    return;
+  }
+  const BodySample& after = t.frames[span.end].bodies[body];
+  o.values["e_t"] = v0_t.norm() > 0.0 ? after.velocity.dot(v0_t.normalized()) / v0_t.norm() : kNaN;
+  o.values["e_n"] = after.velocity.dot(up) / v0_n;
+  o.values["omega_out"] = after.angular_velocity.norm();
+  bool slid = true;
+  for (std::size_t k = span.begin; k < span.end; ++k)
+    for (const ContactSample& s : t.frames[k].contacts)
+      if (obs::joins(s, body, plate)) slid = slid && s.sliding;
+  o.values["slid_throughout"] = slid ? 1.0 : 0.0;
+}
+
+// Onset of full sliding: the smallest angle from which every larger angle of the sweep slid
+// throughout its contact. Saturation: the smallest angle from which omega' stays within
+// observe.saturation_tolerance (relative) of its value at the largest angle.
+Observables observe_sweep(const std::vector<const Case*>& cases, const std::vector<const Observables*>& per_case) {
+  Observables o;
+  if (cases.empty()) return o;
+  std::vector<std::size_t> order(cases.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto phi = [&](std::size_t k) { return per_case[k]->values.at("phi_deg"); };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return phi(a) < phi(b); });
+  const double plateau = per_case[order.back()]->values.at("omega_out");
+  const double tolerance = cases.front()->observe.saturation_tolerance;
+  double onset = kNaN, saturation = kNaN;
+  for (std::size_t n = order.size(); n-- > 0;) {
+    const Observables& v = *per_case[order[n]];
+    if (v.values.at("slid_throughout") != 1.0) break;
+    onset = phi(order[n]);
+  }
+  for (std::size_t n = order.size(); n-- > 0;) {
+    if (!(std::abs(per_case[order[n]]->values.at("omega_out") - plateau) <= tolerance * plateau)) break;
+    saturation = phi(order[n]);
+  }
+  o.values["onset_full_sliding_deg"] = onset;
+  o.values["omega_saturation_deg"] = saturation;
+  o.notes["onset_full_sliding_deg"] = "smallest swept angle from which every contact slid at every step";
+  o.notes["omega_saturation_deg"] = "smallest swept angle from which omega' is within the saturation tolerance of its plateau";
+  return o;
+}
+
+}  // namespace demcheck::kinds::oblique_impact

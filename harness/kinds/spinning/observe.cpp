@@ -1,0 +1,28 @@
+#include <cmath>
+
+#include "observables_util.h"
+#include "spinning.h"
+
+namespace demcheck::kinds::spinning {
+
+// docs/physics.md sec. 7.7: the spin stops when |w . m| first falls below observe.stop_spin; torque
+// statistics of |M_t| between observe.window_start and the stop; the static overlap averaged over
+// that window.
+void observe(const Case& c, const Trajectory& t, Observables& o) {
+  const int body = obs::moving_body(c);
+  const int plate = obs::plate_body(c);
+  const Vec3 up = c.bodies[plate].normal.normalized();
+  const std::size_t stop = obs::first_fall_below(
+      t, c.observe.stop_spin, [&](const Frame& f) { return std::abs(f.bodies[body].angular_velocity.dot(up)); });
+  o.values["spin_stop_time"] = stop < t.frames.size() ? t.frames[stop].time : obs::kNaN;
+  const double to = stop < t.frames.size() ? t.frames[stop].time : t.frames.back().time;
+  const obs::Spread torque = obs::torque_spread(t, body, plate, c.observe.window_start, to,
+                                                [](const ContactSample& s) { return s.spinning_torque.norm(); });
+  o.values["spin_torque_mean"] = torque.mean;
+  o.values["spin_torque_spread"] = torque.relative;
+  const obs::Spread overlap = obs::torque_spread(t, body, plate, c.observe.window_start, to,
+                                                 [](const ContactSample& s) { return s.overlap; });
+  o.values["static_overlap"] = overlap.mean;
+}
+
+}  // namespace demcheck::kinds::spinning

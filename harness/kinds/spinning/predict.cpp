@@ -1,0 +1,31 @@
+#include <cmath>
+
+#include "demcheck/analytic/case_values.h"
+#include "spinning.h"
+
+namespace demcheck::kinds::spinning {
+
+using namespace analytic;
+
+// docs/physics.md sec. 7.7, eqs. 84-85: the static overlap under m g sets the flat-plate contact
+// radius and so the constant spinning torque.
+Expectations predict(const Case& c) {
+  const BodySpec& sphere = moving_body(c);
+  const BodySpec& plate = plate_of(c);
+  const Pair p = pair_of(c, sphere, plate);
+  if (p.cohesion_force != 0.0) return {};
+  const double normal_force = sphere.mass * gravity_of(c);
+  const double overlap = static_overlap(c.model, normal_force, stiffness_of(c, p));
+  const double torque =
+      spinning_torque(p.spinning_friction, flat_contact_radius(sphere.radius, overlap), normal_force);
+  const double spin = std::abs(sphere.angular_velocity.dot(plate.normal.normalized()));
+  const double inertia = solid_sphere_inertia(sphere.mass, sphere.radius);
+  return {{"static_overlap", {overlap, "static overlap under m g, k_n of SPEC 2"}},
+          {"spin_torque_mean",
+           {torque, "mu_t r_c m g, r_c = sqrt(2 r d - d^2) (SPEC 5, P-eq chrono_spin)"}},
+          {"spin_stop_time", {spin_stop_time(inertia, spin, torque), "I w0 / (mu_t r_c m g) (SPEC 7 test 7)"}},
+          // The model's torque is constant while the sphere spins: zero relative spread.
+          {"spin_torque_spread", {0.0, "constant M_t while spinning (paper sec:two_body_test_7)"}}};
+}
+
+}  // namespace demcheck::kinds::spinning
