@@ -1,6 +1,8 @@
 // The registry of test kinds: one line per kind, in the order they are listed. Each line names a
 // folder harness/kinds/<name>/ whose kind.cpp defines demcheck::kinds::<name>::kind(); adding a kind
-// is that folder and one line here.
+// is that folder and one line here. A list macro, so that the one line both declares the folder's
+// function and puts its row in the table (the harness is a static library: a row that registered
+// itself from its own file would be dropped by the linker).
 #include "demcheck/harness/kinds.h"
 
 #define DEMCHECK_KINDS(KIND) \
@@ -11,7 +13,8 @@
   KIND(sliding)              \
   KIND(rolling)              \
   KIND(spinning)             \
-  KIND(settling)
+  KIND(settling)             \
+  /* a new kind: one line above this one */
 
 namespace demcheck::kinds {
 
