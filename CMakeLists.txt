@@ -88,13 +88,27 @@ foreach(folder IN LISTS reference_folders)
   endif()
 endforeach()
 
-# harness/: scenario parsing, runners, observables, comparison, divergence table.
+# harness/kinds/<kind>/predict.cpp: each test kind's closed forms. They are a reference too, so they
+# are built apart from the harness, with the core and the parameterisation only (no solver include
+# path), and cmake/check_independence.cmake holds them as it holds references/.
+file(GLOB KIND_PREDICT_SOURCES CONFIGURE_DEPENDS harness/kinds/*/predict.cpp)
+add_library(demcheck_closed_forms STATIC ${KIND_PREDICT_SOURCES})
+target_include_directories(demcheck_closed_forms PRIVATE harness/include harness/kinds)
+target_link_libraries(demcheck_closed_forms PUBLIC demcheck_core demcheck_analytic)
+add_dependencies(demcheck_closed_forms demcheck_independence_check)
+
+# harness/: scenario parsing, runners, observables, comparison, divergence table; harness/kinds/: one
+# folder per test kind (its observables, kept trajectories, pictures, the registry of kinds).
 file(GLOB HARNESS_SOURCES CONFIGURE_DEPENDS harness/src/*.cpp)
+file(GLOB_RECURSE KIND_SOURCES CONFIGURE_DEPENDS harness/kinds/*.cpp)
+list(FILTER KIND_SOURCES EXCLUDE REGEX ".*/predict\\.cpp$")
 list(FILTER HARNESS_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
-add_library(demcheck_harness STATIC ${HARNESS_SOURCES})
+add_library(demcheck_harness STATIC ${HARNESS_SOURCES} ${KIND_SOURCES})
 target_include_directories(demcheck_harness PUBLIC harness/include)
-target_link_libraries(demcheck_harness PUBLIC demcheck_core demcheck_solver ${DEMCHECK_REFERENCES}
-  tomlplusplus::tomlplusplus Threads::Threads SQLite::SQLite3)
+# The kinds use the observable helpers of harness/src and their shared picture helpers.
+target_include_directories(demcheck_harness PRIVATE harness/src harness/kinds)
+target_link_libraries(demcheck_harness PUBLIC demcheck_core demcheck_solver demcheck_closed_forms
+  ${DEMCHECK_REFERENCES} tomlplusplus::tomlplusplus Threads::Threads SQLite::SQLite3)
 # No source path is compiled in: the scenarios, Chrono's recorded data and reports/plot.py are found
 # at run time (harness/include/demcheck/harness/data_dir.h): $DEMCHECK_DATA_DIR, else
 # <bin>/../share/demcheck (the install below), else the source tree above the executable.

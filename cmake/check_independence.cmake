@@ -5,9 +5,12 @@
 if(NOT SOURCE_DIR)
   message(FATAL_ERROR "check_independence.cmake: pass -DSOURCE_DIR=<the repository>")
 endif()
+# The test kinds' closed forms (harness/kinds/<kind>/predict.cpp) are held to the same rule.
 file(GLOB_RECURSE sources LIST_DIRECTORIES false
      "${SOURCE_DIR}/references/*.h" "${SOURCE_DIR}/references/*.hpp" "${SOURCE_DIR}/references/*.cpp"
      "${SOURCE_DIR}/references/*.cc" "${SOURCE_DIR}/references/*.py")
+file(GLOB kind_closed_forms LIST_DIRECTORIES false "${SOURCE_DIR}/harness/kinds/*/predict.cpp")
+list(APPEND sources ${kind_closed_forms})
 set(violations "")
 foreach(file IN LISTS sources)
   file(STRINGS "${file}" lines)
@@ -21,7 +24,7 @@ foreach(file IN LISTS sources)
   endforeach()
 endforeach()
 if(violations)
-  message(FATAL_ERROR "references/ must not use the solver or the harness (a cross-check that shares "
+  message(FATAL_ERROR "references/ and the kinds' closed forms must not use the solver or the harness (a cross-check that shares "
                       "the solver's formulas inherits its mistakes; take inputs from "
                       "references/parameterisation instead):${violations}")
 endif()

@@ -13,7 +13,7 @@ namespace demcheck {
 namespace {
 
 bool many_body_can_run(const Case& c) {
-  if (c.kind == TestKind::settling) return false;  // the matrix's solver column already runs it many-body
+  if (c.container) return false;  // the matrix's solver column already runs a bed in a container many-body
   for (const BodySpec& b : c.bodies)
     if (b.shape == Shape::box) return false;
   return true;

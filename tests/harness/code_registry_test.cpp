@@ -15,7 +15,7 @@ namespace {
 Case two_spheres() {
   Case c;
   c.test = "normal_impact";
-  c.kind = TestKind::normal_impact;
+  c.kind = TestKind{"normal_impact"};
   c.label = "e=0.5";
   c.model = NormalModel::hertz;
   c.duration = 1e-3;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "demcheck/harness/report_data.h"
 #include "demcheck/harness/results_io.h"
 #include "support/paths.h"
 
@@ -46,6 +47,15 @@ class FixtureCopy {
                                                      test->test_suite_name() + "_" + test->name());
     std::filesystem::remove_all(path);
     std::filesystem::copy(kFixture, path, std::filesystem::copy_options::recursive);
+    // What each test's pictures draw, as the registry of kinds declares it (data/plots.json).
+    std::vector<Scenario> scenarios;
+    for (const std::string& t : kFixtureTests) {
+      Scenario s;
+      s.test = t;
+      s.kind = TestKind{t};
+      scenarios.push_back(s);
+    }
+    write_plot_specs(scenarios, path.string());
   }
   ~FixtureCopy() {
     std::error_code ignored;

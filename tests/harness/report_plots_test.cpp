@@ -127,7 +127,8 @@ TEST(ReportPlots, RowsOnlyWithoutTrajectoryData) {
   SKIP_WITHOUT_MATPLOTLIB();
   const FixtureCopy copy;
   const fs::path& dir = copy.path;
-  fs::remove_all(dir / "data");
+  for (const fs::directory_entry& e : fs::directory_iterator(dir / "data"))  // all but data/plots.json
+    if (e.path().filename() != "plots.json") fs::remove_all(e.path());
   ScopedEnvironment system_python("DEMCHECK_PYTHON", kSystemPython);
   const PlotOutcome plots = draw_plots(dir.string());
   ASSERT_TRUE(plots.drawn) << plots.reason;

@@ -14,6 +14,7 @@
 
 #include "demcheck/core/subprocess.h"
 #include "demcheck/harness/report.h"
+#include "demcheck/harness/report_data.h"
 #include "demcheck/harness/results_io.h"
 #include "report_fixture.h"
 #include "support/scratch.h"

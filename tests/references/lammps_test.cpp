@@ -197,8 +197,8 @@ TEST(LammpsMapping, ASettlingBedIsAContainerOfAxisAlignedWalls) {
     if (b.name == "wall_x0") b.normal = Vec3(1.0, 1.0, 0.0);
   EXPECT_NE(unavailable_reason(tilted).find("axis-aligned"), std::string::npos);
   Case not_a_bed = bed;
-  not_a_bed.kind = TestKind::normal_impact;
-  EXPECT_NE(unavailable_reason(not_a_bed).find("settling bed only"), std::string::npos);
+  not_a_bed.container = false;
+  EXPECT_NE(unavailable_reason(not_a_bed).find("in a container only"), std::string::npos);
   Case twisting = bed;
   twisting.materials.at("glass").spinning_friction = 0.1;
   EXPECT_NE(unavailable_reason(twisting).find("twisting"), std::string::npos);

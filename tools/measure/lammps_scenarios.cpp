@@ -52,18 +52,18 @@ int main(int argc, char** argv) {
               continue;
             }
             const Observables o = extract_observables(g[k], out[k].trajectory);
-            if (g[k].kind == TestKind::normal_impact) {
+            if (g[k].kind == TestKind{"normal_impact"}) {
               max_err = std::max(max_err, std::abs(o.values.at("e_out") - g[k].sweep_value));
               continue;
             }
-            if (g[k].kind == TestKind::oblique_impact && g[k].sweep_value < 60.0 &&
+            if (g[k].kind == TestKind{"oblique_impact"} && g[k].sweep_value < 60.0 &&
                 std::fmod(g[k].sweep_value, 10.0) != 0.0)
               continue;
             std::cout << g[k].label;
             for (const auto& [name, v] : o.values) std::cout << " " << name << "=" << v;
             std::cout << "\n";
           }
-          if (s.kind == TestKind::normal_impact) std::cout << "max |e'-e| = " << max_err << "\n";
+          if (s.kind == TestKind{"normal_impact"}) std::cout << "max |e'-e| = " << max_err << "\n";
         }
       }
     }
