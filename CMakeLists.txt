@@ -93,26 +93,30 @@ endforeach()
 # path), and cmake/check_independence.cmake holds them as it holds references/.
 file(GLOB KIND_PREDICT_SOURCES CONFIGURE_DEPENDS harness/kinds/*/predict.cpp)
 add_library(demcheck_closed_forms STATIC ${KIND_PREDICT_SOURCES})
-target_include_directories(demcheck_closed_forms PRIVATE harness/include harness/kinds)
+target_include_directories(demcheck_closed_forms PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} harness/kinds)
 target_link_libraries(demcheck_closed_forms PUBLIC demcheck_core demcheck_analytic)
 add_dependencies(demcheck_closed_forms demcheck_independence_check)
 
-# harness/: scenario parsing, runners, observables, comparison, divergence table; harness/kinds/: one
-# folder per test kind (its observables, kept trajectories, pictures, the registry of kinds).
-file(GLOB HARNESS_SOURCES CONFIGURE_DEPENDS harness/src/*.cpp)
+# harness/: one folder per stage, each declaration beside its definition, included as
+# "harness/<stage>/<file>.h": scenario (the file to the Scenario value, the data folder), run (the
+# solver runner, the code registry, the matrix), observe, compare (the only place that compares),
+# report, history (the SQLite history, the nightly sweeps, the mutation score), cli (the commands);
+# kinds/ holds one folder per test kind (observables, kept trajectories, pictures, the registry).
+file(GLOB HARNESS_SOURCES CONFIGURE_DEPENDS harness/scenario/*.cpp harness/run/*.cpp harness/observe/*.cpp
+     harness/compare/*.cpp harness/report/*.cpp harness/history/*.cpp harness/cli/*.cpp)
 file(GLOB_RECURSE KIND_SOURCES CONFIGURE_DEPENDS harness/kinds/*.cpp)
 list(FILTER KIND_SOURCES EXCLUDE REGEX ".*/predict\\.cpp$")
 list(FILTER HARNESS_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(demcheck_harness STATIC ${HARNESS_SOURCES} ${KIND_SOURCES})
-target_include_directories(demcheck_harness PUBLIC harness/include)
-# The kinds use the observable helpers of harness/src and their shared picture helpers.
-target_include_directories(demcheck_harness PRIVATE harness/src harness/kinds)
+target_include_directories(demcheck_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The kinds' own headers and their shared picture helpers.
+target_include_directories(demcheck_harness PRIVATE harness/kinds)
 target_link_libraries(demcheck_harness PUBLIC demcheck_core demcheck_solver demcheck_closed_forms
   ${DEMCHECK_REFERENCES} tomlplusplus::tomlplusplus Threads::Threads SQLite::SQLite3)
 # No source path is compiled in: the scenarios, Chrono's recorded data and reports/plot.py are found
-# at run time (harness/include/demcheck/harness/data_dir.h): $DEMCHECK_DATA_DIR, else
+# at run time (harness/scenario/data_dir.h): $DEMCHECK_DATA_DIR, else
 # <bin>/../share/demcheck (the install below), else the source tree above the executable.
-add_executable(demcheck harness/src/main.cpp)
+add_executable(demcheck harness/cli/main.cpp)
 target_link_libraries(demcheck PRIVATE demcheck_harness CLI11::CLI11)
 
 # `cmake --install build --prefix P`: P/bin/demcheck and, in the source tree's layout that the

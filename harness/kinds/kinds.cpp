@@ -1,5 +1,5 @@
 // Lookups in the registry of kinds, and the stages' questions that a kind answers.
-#include "demcheck/harness/kinds.h"
+#include "harness/kinds/kinds.h"
 
 namespace demcheck::kinds {
 

@@ -3,7 +3,7 @@
 // is that folder and one line here. A list macro, so that the one line both declares the folder's
 // function and puts its row in the table (the harness is a static library: a row that registered
 // itself from its own file would be dropped by the linker).
-#include "demcheck/harness/kinds.h"
+#include "harness/kinds/kinds.h"
 
 #define DEMCHECK_KINDS(KIND) \
   KIND(stack)                \

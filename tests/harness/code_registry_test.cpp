@@ -6,8 +6,9 @@
 #include <atomic>
 
 #include "demcheck/core/capabilities.h"
-#include "demcheck/harness/code_registry.h"
-#include "demcheck/harness/cross_code.h"
+#include "harness/run/code_registry.h"
+#include "harness/compare/compare.h"
+#include "harness/run/matrix.h"
 
 namespace demcheck {
 namespace {

@@ -5,10 +5,11 @@
 #include <cmath>
 #include <string>
 
-#include "demcheck/harness/kinds.h"
-#include "demcheck/harness/observables.h"
-#include "demcheck/harness/scenario.h"
-#include "demcheck/harness/verify.h"
+#include "harness/kinds/kinds.h"
+#include "harness/observe/observables.h"
+#include "harness/scenario/scenario.h"
+#include "harness/report/case_outputs.h"
+#include "harness/run/run_cases.h"
 #include "support/paths.h"
 
 namespace demcheck {

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <limits>
 
-#include "demcheck/harness/history.h"
+#include "harness/history/history.h"
 #include "support/rows.h"
 
 namespace demcheck {

@@ -17,7 +17,7 @@
 #include <set>
 #include <thread>
 
-#include "demcheck/harness/history.h"
+#include "harness/history/history.h"
 #include "support/rows.h"
 
 namespace demcheck {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "demcheck/harness/kinds.h"
+#include "harness/kinds/kinds.h"
 
 namespace demcheck::kinds {
 namespace {

@@ -1,7 +1,7 @@
 // The registry of test kinds: its names, the scenario parser's use of them, each kind's default
 // choice of kept and compared trajectories and the [report] key that overrides it, and the pictures
 // it declares. The kinds' predictions: kinds_predict_test.cpp.
-#include "demcheck/harness/kinds.h"
+#include "harness/kinds/kinds.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <fstream>
 #include <set>
 
-#include "demcheck/harness/report_data.h"
-#include "demcheck/harness/scenario.h"
+#include "harness/report/report_data.h"
+#include "harness/scenario/scenario.h"
 #include "support/paths.h"
 
 namespace demcheck::kinds {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "demcheck/harness/mutation_rows.h"
+#include "harness/history/mutation_rows.h"
 
 namespace demcheck {
 namespace {

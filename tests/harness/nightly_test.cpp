@@ -9,10 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "demcheck/harness/nightly.h"
-#include "demcheck/harness/progress.h"
-#include "demcheck/harness/report_data.h"
-#include "demcheck/harness/scenario.h"
+#include "harness/history/nightly.h"
+#include "harness/run/progress.h"
+#include "harness/report/report_data.h"
+#include "harness/scenario/scenario.h"
 #include "support/scenarios.h"
 
 namespace {

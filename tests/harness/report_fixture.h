@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/harness/report_data.h"
-#include "demcheck/harness/results_io.h"
+#include "harness/report/report_data.h"
+#include "harness/report/results_io.h"
 #include "support/paths.h"
 
 namespace demcheck::test {

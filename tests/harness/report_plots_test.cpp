@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "demcheck/core/subprocess.h"
-#include "demcheck/harness/report.h"
+#include "harness/report/report.h"
 #include "report_fixture.h"
 #include "support/scratch.h"
 

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "demcheck/core/subprocess.h"
-#include "demcheck/harness/report.h"
-#include "demcheck/harness/report_data.h"
-#include "demcheck/harness/results_io.h"
+#include "harness/report/report.h"
+#include "harness/report/report_data.h"
+#include "harness/report/results_io.h"
 #include "report_fixture.h"
 #include "support/scratch.h"
 

@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-#include "demcheck/harness/results_io.h"
+#include "harness/report/results_io.h"
 #include "support/rows.h"
 
 namespace demcheck {

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <string>
 
-#include "demcheck/harness/scenario.h"
+#include "harness/scenario/scenario.h"
 #include "support/scenarios.h"
 
 namespace demcheck {

@@ -1,6 +1,6 @@
 // Scenario files: a full valid file parses into the expected cases, and every class of bad input is
 // reported as "FILE:LINE: KEY: what was expected".
-#include "demcheck/harness/scenario.h"
+#include "harness/scenario/scenario.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

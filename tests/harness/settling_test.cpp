@@ -8,9 +8,9 @@
 #include <numbers>
 #include <string>
 
-#include "demcheck/harness/observables.h"
-#include "demcheck/harness/runner.h"
-#include "demcheck/harness/scenario.h"
+#include "harness/observe/observables.h"
+#include "harness/run/solver_runner.h"
+#include "harness/scenario/scenario.h"
 #include "support/scenarios.h"
 
 namespace demcheck {

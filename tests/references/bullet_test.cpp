@@ -13,8 +13,8 @@
 
 #include "demcheck/bullet/bullet.h"
 #include "demcheck/bullet/world.h"
-#include "demcheck/harness/observables.h"
-#include "demcheck/harness/scenario.h"
+#include "harness/observe/observables.h"
+#include "harness/scenario/scenario.h"
 #include "support/paths.h"
 
 namespace demcheck::bullet {

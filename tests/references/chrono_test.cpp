@@ -14,7 +14,7 @@
 #include <fmt/format.h>
 
 #include "demcheck/chrono/chrono.h"
-#include "demcheck/harness/scenario.h"
+#include "harness/scenario/scenario.h"
 #include "support/paths.h"
 
 namespace demcheck::chrono {

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/harness/observables.h"
-#include "demcheck/harness/runner.h"
-#include "demcheck/harness/scenario.h"
+#include "harness/observe/observables.h"
+#include "harness/run/solver_runner.h"
+#include "harness/scenario/scenario.h"
 #include "demcheck/lammps/lammps.h"
 #include "support/cases.h"
 #include "support/paths.h"

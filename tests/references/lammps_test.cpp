@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "../../references/lammps/src/mapping.h"
-#include "demcheck/harness/scenario.h"
+#include "harness/scenario/scenario.h"
 #include "demcheck/lammps/lammps.h"
 #include "support/cases.h"
 #include "support/paths.h"

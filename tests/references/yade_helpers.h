@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/harness/scenario.h"
+#include "harness/scenario/scenario.h"
 #include "support/paths.h"
 #include "support/scratch.h"
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "demcheck/core/subprocess.h"
-#include "demcheck/harness/observables.h"
+#include "harness/observe/observables.h"
 #include "demcheck/yade/yade.h"
 #include "yade_helpers.h"
 

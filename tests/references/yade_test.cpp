@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "demcheck/harness/observables.h"
-#include "demcheck/harness/scenario.h"
+#include "harness/observe/observables.h"
+#include "harness/scenario/scenario.h"
 #include "demcheck/core/subprocess.h"
 #include "demcheck/yade/yade.h"
 #include "support/paths.h"

@@ -7,8 +7,8 @@
 #include <random>
 #include <utility>
 
-#include "demcheck/harness/runner.h"
-#include "demcheck/harness/scenario.h"
+#include "harness/run/solver_runner.h"
+#include "harness/scenario/scenario.h"
 #include "demcheck/solver/particles.h"
 #include "support/glass_beads.h"
 #include "support/paths.h"

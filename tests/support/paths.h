@@ -1,13 +1,13 @@
 // The source tree's files the tests read. The tests run from the build tree and are never
 // installed, so they take the source tree from DEMCHECK_TEST_DATA (the absolute path of tests/data,
 // compiled into the test executables only) instead of demcheck's run-time lookup
-// (demcheck/harness/data_dir.h), which the demcheck executable uses.
+// (harness/scenario/data_dir.h), which the demcheck executable uses.
 #pragma once
 
 #include <filesystem>
 #include <string>
 
-#include "demcheck/harness/scenario.h"
+#include "harness/scenario/scenario.h"
 
 namespace demcheck::test {
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "demcheck/harness/data_dir.h"
-#include "demcheck/harness/observables.h"
-#include "demcheck/harness/scenario.h"
+#include "harness/scenario/data_dir.h"
+#include "harness/observe/observables.h"
+#include "harness/scenario/scenario.h"
 #include "demcheck/yade/yade.h"
 #include "support/cases.h"
 

@@ -2,7 +2,7 @@
 // lower one away, or not.
 #pragma once
 
-#include "demcheck/harness/kinds.h"
+#include "harness/kinds/kinds.h"
 
 namespace demcheck::kinds::cohesion {
 

@@ -3,7 +3,7 @@
 #include <limits>
 
 #include "cohesion.h"
-#include "observables_util.h"
+#include "harness/observe/observables_util.h"
 
 namespace demcheck::kinds::cohesion {
 

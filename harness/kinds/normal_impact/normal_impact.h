@@ -1,7 +1,7 @@
 // Test 3, normal impact (docs/physics.md sec. 7.3): two spheres meet head-on; e' against the input e.
 #pragma once
 
-#include "demcheck/harness/kinds.h"
+#include "harness/kinds/kinds.h"
 
 namespace demcheck::kinds::normal_impact {
 

@@ -1,7 +1,7 @@
 #include <algorithm>
 
 #include "normal_impact.h"
-#include "observables_util.h"
+#include "harness/observe/observables_util.h"
 
 namespace demcheck::kinds::normal_impact {
 

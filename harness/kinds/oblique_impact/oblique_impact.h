@@ -3,7 +3,7 @@
 // sliding over the sweep.
 #pragma once
 
-#include "demcheck/harness/kinds.h"
+#include "harness/kinds/kinds.h"
 
 namespace demcheck::kinds::oblique_impact {
 

@@ -3,7 +3,7 @@
 #include <numeric>
 
 #include "oblique_impact.h"
-#include "observables_util.h"
+#include "harness/observe/observables_util.h"
 
 namespace demcheck::kinds::oblique_impact {
 

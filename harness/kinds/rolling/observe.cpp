@@ -1,6 +1,6 @@
 #include <algorithm>
 
-#include "observables_util.h"
+#include "harness/observe/observables_util.h"
 #include "rolling.h"
 
 namespace demcheck::kinds::rolling {

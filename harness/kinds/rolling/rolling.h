@@ -2,7 +2,7 @@
 // the rolling torque and stops.
 #pragma once
 
-#include "demcheck/harness/kinds.h"
+#include "harness/kinds/kinds.h"
 
 namespace demcheck::kinds::rolling {
 

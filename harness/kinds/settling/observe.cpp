@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "observables_util.h"
+#include "harness/observe/observables_util.h"
 #include "settling.h"
 
 namespace demcheck::kinds::settling {

@@ -2,7 +2,7 @@
 // run until its kinetic energy is below [stop].kinetic_energy.
 #pragma once
 
-#include "demcheck/harness/kinds.h"
+#include "harness/kinds/kinds.h"
 
 namespace demcheck::kinds::settling {
 

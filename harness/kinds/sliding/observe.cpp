@@ -1,4 +1,4 @@
-#include "observables_util.h"
+#include "harness/observe/observables_util.h"
 #include "sliding.h"
 
 namespace demcheck::kinds::sliding {

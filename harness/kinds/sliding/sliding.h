@@ -1,7 +1,7 @@
 // Test 5, sliding (docs/physics.md sec. 7.5): a box pushed along a plate slides to rest.
 #pragma once
 
-#include "demcheck/harness/kinds.h"
+#include "harness/kinds/kinds.h"
 
 namespace demcheck::kinds::sliding {
 

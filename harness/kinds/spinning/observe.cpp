@@ -1,6 +1,6 @@
 #include <cmath>
 
-#include "observables_util.h"
+#include "harness/observe/observables_util.h"
 #include "spinning.h"
 
 namespace demcheck::kinds::spinning {

@@ -2,7 +2,7 @@
 // spinning torque.
 #pragma once
 
-#include "demcheck/harness/kinds.h"
+#include "harness/kinds/kinds.h"
 
 namespace demcheck::kinds::spinning {
 

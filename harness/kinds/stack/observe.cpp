@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "observables_util.h"
+#include "harness/observe/observables_util.h"
 #include "stack.h"
 
 namespace demcheck::kinds::stack {

@@ -2,7 +2,7 @@
 // stacked, each contact carrying the weight above it.
 #pragma once
 
-#include "demcheck/harness/kinds.h"
+#include "harness/kinds/kinds.h"
 
 namespace demcheck::kinds::stack {
 

@@ -1,0 +1,157 @@
+// The adapter from the scenario value to the solver library, and from its state to a Trajectory.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "harness/run/solver_runner.h"
+#include "demcheck/solver/particles.h"
+#include "demcheck/solver/system.h"
+
+namespace demcheck {
+
+namespace {
+
+solver::Body to_solver_body(const BodySpec& spec, const Case& c) {
+  solver::Body b;
+  b.name = spec.name;
+  b.shape = spec.shape;
+  b.motion = spec.motion;
+  b.material = c.materials.at(spec.material);
+  b.radius = spec.radius;
+  b.mass = spec.mass;
+  b.half_extents = spec.half_extents;
+  b.corner_radius = spec.corner_radius;
+  b.position = spec.position;
+  b.velocity = spec.velocity;
+  b.angular_velocity = spec.angular_velocity;
+  b.plate_normal = spec.normal;
+  return b;
+}
+
+solver::Settings to_solver_settings(const Case& c) {
+  solver::Settings s;
+  s.model = c.model;
+  s.tangential = c.tangential;
+  s.coulomb_reset = c.coulomb_reset;
+  s.no_tension = c.no_tension;
+  s.characteristic_velocity = c.characteristic_velocity;
+  s.dt = c.dt;
+  s.gravity = c.gravity;
+  // Gravity acts while settling unless it is switched on later, counted from the launch.
+  s.gravity_start = c.gravity_start > 0.0 ? c.settle_time + c.gravity_start : 0.0;
+  return s;
+}
+
+void add_contacts(Frame& f, const std::vector<solver::ContactRecord>& contacts) {
+  f.contacts.reserve(contacts.size());
+  for (const solver::ContactRecord& r : contacts) {
+    f.contacts.push_back({r.key.body_i, r.key.body_j, r.key.point, r.overlap, r.normal, r.normal_force,
+                          r.cohesion_force, r.tangential_force, r.rolling_torque, r.spinning_torque, r.sliding});
+  }
+}
+
+Frame record(const solver::System& system, double launch_time) {
+  Frame f;
+  f.time = system.time() - launch_time;
+  const auto& bodies = system.bodies();
+  const auto& loads = system.loads();
+  f.bodies.resize(bodies.size());
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    f.bodies[k] = {bodies[k].position, bodies[k].velocity, bodies[k].angular_velocity, loads[k].force,
+                   loads[k].torque};
+  }
+  add_contacts(f, system.contacts());
+  return f;
+}
+
+Frame record(const solver::ParticleSystem& system, double launch_time) {
+  Frame f;
+  f.time = system.time() - launch_time;
+  const auto& loads = system.loads();
+  f.bodies.resize(system.size());
+  for (std::size_t k = 0; k < system.size(); ++k) {
+    const int b = static_cast<int>(k);
+    f.bodies[k] = {system.position(b), system.velocity(b), system.angular_velocity(b), loads[k].force,
+                   loads[k].torque};
+  }
+  add_contacts(f, system.contacts());
+  return f;
+}
+
+// The time-step check (physics.md sec. 6.3), settling, the launch, then the recorded run: the same for both paths.
+template <class Path>
+void run_steps(Path& system, const Case& c, RunOutput& out) {
+  const double contact_time = system.shortest_contact_time();
+  if (c.dt > contact_time / kStepsPerContactTime) {
+    out.warnings.push_back(fmt::format(
+        "{}: run.dt = {:g} s is larger than t_c/15 = {:g} s of the stiffest contact (physics.md sec. 6.3)",
+        c.source_file, c.dt, contact_time / kStepsPerContactTime));
+  }
+  const bool settle = c.settle_time > 0.0;
+  const long settle_steps = std::lround(c.settle_time / c.dt);
+  for (long n = 0; n < settle_steps; ++n) system.step();
+  const double launch_time = system.time();
+  for (std::size_t k = 0; k < c.bodies.size(); ++k)
+    if (settle && c.bodies[k].motion == Motion::free)
+      system.launch(static_cast<int>(k), c.bodies[k].velocity, c.bodies[k].angular_velocity);
+  // Steps are counted, not accumulated in time, so every code sees the same number of steps.
+  const long steps = std::lround(c.duration / c.dt);
+  out.trajectory.frames.reserve(static_cast<std::size_t>(steps / c.record_every + 2));
+  // [stop]: checked on the state the forces were evaluated on. The settled state is recorded, the run
+  // goes on for hold_time and records its last state.
+  auto settled_at = [&](long n) {
+    return c.stop.enabled && n % c.stop.check_every == 0 && system.time() - launch_time >= c.stop.min_time &&
+           system.kinetic_energy() < c.stop.kinetic_energy;
+  };
+  long end = steps;
+  bool settled = false;
+  system.compute_forces();
+  for (long n = 0; n <= end; ++n) {  // the forces of step n are evaluated here
+    const bool now_settled = !settled && settled_at(n);
+    if (now_settled) {
+      settled = true;
+      end = std::min(steps, n + std::lround(c.stop.hold_time / c.dt));
+    }
+    if (n % c.record_every == 0 || n == end || now_settled) out.trajectory.frames.push_back(record(system, launch_time));
+    if (n == end) break;
+    system.advance();  // integrate, then the forces of step n + 1
+  }
+}
+
+}  // namespace
+
+// A bed in a container has too many bodies for System's every-pair loop; everything else runs through it.
+RunOutput run_solver(const Case& c) {
+  return run_solver(c, c.container ? SolverPath::many_body : SolverPath::two_body);
+}
+
+RunOutput run_solver(const Case& c, SolverPath path, int threads) {
+  RunOutput out;
+  std::vector<solver::Body> bodies;
+  const bool settle = c.settle_time > 0.0;
+  for (const BodySpec& spec : c.bodies) {
+    bodies.push_back(to_solver_body(spec, c));
+    // Free bodies settle at rest; fixed and prescribed ones keep their motion throughout.
+    if (settle && spec.motion == Motion::free) {
+      bodies.back().velocity = Vec3::Zero();
+      bodies.back().angular_velocity = Vec3::Zero();
+    }
+    out.trajectory.body_names.push_back(spec.name);
+  }
+  try {
+    if (path == SolverPath::two_body) {
+      solver::System system(std::move(bodies), to_solver_settings(c));
+      run_steps(system, c, out);
+    } else {
+      solver::ParticleSystem many(std::move(bodies), to_solver_settings(c), {threads, 0.0});
+      run_steps(many, c, out);
+    }
+  } catch (const std::exception& e) {
+    out.status = "failed";
+    out.log = e.what();
+  }
+  return out;
+}
+
+}  // namespace demcheck

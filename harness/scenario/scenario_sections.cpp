@@ -1,0 +1,201 @@
+// [test], [run], [gravity], [observe], [tolerances], [notes] of a scenario file.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+
+#include "harness/kinds/kinds.h"
+#include "harness/scenario/scenario_parts.h"
+
+namespace demcheck::scenario_detail {
+
+namespace {
+
+constexpr std::array<std::string_view, 4> kTestKeys{"name", "kind", "description", "case"};
+constexpr std::array<std::string_view, 9> kRunKeys{
+    "models",   "tangential", "coulomb_reset", "no_tension",  "characteristic_velocity",
+    "dt",       "duration",   "settle_time",   "record_every"};
+constexpr std::array<std::string_view, 3> kGravityKeys{"magnitude", "direction", "start_time"};
+constexpr std::array<std::string_view, 5> kObserveKeys{
+    "stop_speed", "stop_spin", "window_start", "roll_tolerance", "saturation_tolerance"};
+constexpr std::array<std::string_view, 4> kToleranceKeys{"kind", "value", "models", "why"};
+constexpr std::array<std::string_view, 5> kDivergenceKeys{"code", "variant", "metrics", "models", "reason"};
+constexpr std::array<std::string_view, 2> kToleranceKinds{"abs", "rel"};
+
+constexpr IntBound kRecordEvery{1, std::numeric_limits<int>::max()};
+const Vec3 kDefaultGravityDirection{0.0, 0.0, -1.0};
+
+std::vector<std::string_view> model_names(const std::vector<NormalModel>& models) {
+  std::vector<std::string_view> names;
+  for (NormalModel m : models) names.push_back(to_string(m));
+  return names;
+}
+
+}  // namespace
+
+TestSection read_test(const Section& root, bool has_sweep) {
+  const Section test = root.section("test");
+  test.allow_only(kTestKeys);
+  TestSection out;
+  out.name = test.string("name");
+  const std::vector<std::string_view> kind_names = kinds::names();
+  if (test.has("kind")) {
+    out.kind.name = kind_names[test.reader().choice(*test.find("kind"), test.key("kind"), kind_names)];
+  } else if (kinds::find(out.name) != nullptr) {
+    out.kind.name = out.name;
+  } else {
+    test.fail_missing("kind", fmt::format("{} (test.name \"{}\" is not a test kind)",
+                                          expect_one_of(kind_names), out.name));
+  }
+  out.description = test.text_or("description", "");
+  if (has_sweep && test.has("case")) {
+    test.fail("case", "expected no case label when there is a [sweep] (the sweep names the cases)");
+  }
+  out.case_label = test.string_or("case", "base");
+  return out;
+}
+
+std::vector<NormalModel> read_run(const Section& root, Case& c) {
+  const Section run = root.section("run");
+  run.allow_only(kRunKeys);
+
+  std::vector<NormalModel> every_model;
+  for (const auto& word : kNormalModelNames) every_model.push_back(word.value);
+  const std::string models_expected = "a non-empty array of " + join(model_names(every_model));
+  const toml::node* models_node = run.find("models");
+  if (models_node == nullptr) run.fail_missing("models", models_expected);
+  const toml::array& array = run.reader().array(*models_node, run.key("models"), models_expected);
+  std::vector<NormalModel> models;
+  for (std::size_t k = 0; k < array.size(); ++k) {
+    const std::string key = fmt::format("{}[{}]", run.key("models"), k);
+    const NormalModel m = run.reader().keyword(array[k], key, kNormalModelNames);
+    if (std::find(models.begin(), models.end(), m) != models.end()) {
+      run.reader().fail_at(array[k], key,
+                           fmt::format("expected each model at most once, got \"{}\" again", to_string(m)));
+    }
+    models.push_back(m);
+  }
+
+  const Case defaults;
+  c.tangential = run.keyword_or("tangential", kTangentialModeNames, defaults.tangential);
+  c.coulomb_reset = run.keyword_or("coulomb_reset", kCoulombResetNames, defaults.coulomb_reset);
+  c.no_tension = run.boolean_or("no_tension", defaults.no_tension);
+  c.characteristic_velocity =
+      run.number_or("characteristic_velocity", kPositive, defaults.characteristic_velocity);
+  c.dt = run.number("dt", kPositive);
+  c.duration = run.number("duration", kPositive);
+  if (c.dt > c.duration) {
+    run.fail("dt", fmt::format("expected a time step no longer than run.duration ({} s), got {}",
+                               format_number(c.duration), format_number(c.dt)));
+  }
+  c.settle_time = run.number_or("settle_time", kNonNegative, defaults.settle_time);
+  c.record_every = run.integer_or("record_every", kRecordEvery, defaults.record_every);
+  return models;
+}
+
+void read_gravity(const Section& root, Case& c) {
+  const auto gravity = root.section_if("gravity");
+  if (!gravity) return;  // Case defaults: no gravity
+  gravity->allow_only(kGravityKeys);
+  const double magnitude = gravity->number_or("magnitude", kNonNegative, 0.0);
+  c.gravity = magnitude * gravity->direction_or("direction", kDefaultGravityDirection);
+  c.gravity_start = gravity->number_or("start_time", kNonNegative, 0.0);
+}
+
+void read_observe(const Section& root, Case& c) {
+  const auto observe = root.section_if("observe");
+  if (!observe) return;  // ObserveParams defaults
+  observe->allow_only(kObserveKeys);
+  ObserveParams& p = c.observe;
+  p.stop_speed = observe->number_or("stop_speed", kPositive, p.stop_speed);
+  p.stop_spin = observe->number_or("stop_spin", kPositive, p.stop_spin);
+  p.window_start = observe->number_or("window_start", kNonNegative, p.window_start);
+  if (p.window_start >= c.duration) {
+    observe->fail("window_start",
+                  fmt::format("expected a time >= 0 and < run.duration ({} s), got {}",
+                              format_number(c.duration), format_number(p.window_start)));
+  }
+  p.roll_tolerance = observe->number_or("roll_tolerance", kPositive, p.roll_tolerance);
+  p.saturation_tolerance =
+      observe->number_or("saturation_tolerance", kPositive, p.saturation_tolerance);
+}
+
+std::vector<Tolerance> read_tolerances(const Section& root, const std::vector<NormalModel>& models,
+                                       std::string_view section) {
+  std::vector<Tolerance> out;
+  const auto tolerances = root.section_if(section);
+  if (!tolerances) return out;
+  const std::vector<std::string_view> run_models = model_names(models);
+  for (const auto& [metric, t] : tolerances->subsections()) {
+    t.allow_only(kToleranceKeys);
+    Tolerance tol;
+    tol.metric = metric;
+    const toml::node* kind = t.find("kind");
+    if (kind == nullptr) t.fail_missing("kind", expect_one_of(kToleranceKinds));
+    tol.kind = kToleranceKinds[t.reader().choice(*kind, t.key("kind"), kToleranceKinds)];
+    tol.value = t.number("value", kPositive);
+    if (const toml::node* list = t.find("models")) {
+      const std::string expected = "a non-empty array of models from run.models (" + join(run_models) + ")";
+      const toml::array& array = t.reader().array(*list, t.key("models"), expected);
+      for (std::size_t k = 0; k < array.size(); ++k) {
+        const std::string key = fmt::format("{}[{}]", t.key("models"), k);
+        const std::string name = t.reader().string(array[k], key);
+        if (std::find(run_models.begin(), run_models.end(), name) == run_models.end()) {
+          t.reader().fail_at(array[k], key,
+                             fmt::format("expected one of the models in run.models ({}), got {}{}",
+                                         join(run_models), describe(array[k]),
+                                         did_you_mean(name, run_models)));
+        }
+        if (std::find(tol.models.begin(), tol.models.end(), name) != tol.models.end()) {
+          t.reader().fail_at(array[k], key,
+                             fmt::format("expected each model at most once, got \"{}\" again", name));
+        }
+        tol.models.push_back(name);
+      }
+    }
+    tol.why = t.string("why");
+    out.push_back(std::move(tol));
+  }
+  return out;
+}
+
+// Reads an optional array of strings (each non-empty); `what` describes the elements for errors.
+std::vector<std::string> read_string_list(const Section& s, std::string_view name, std::string_view what) {
+  std::vector<std::string> out;
+  const toml::node* list = s.find(name);
+  if (list == nullptr) return out;
+  const toml::array& array = s.reader().array(*list, s.key(name), fmt::format("a non-empty array of {}", what));
+  for (std::size_t k = 0; k < array.size(); ++k)
+    out.push_back(s.reader().string(array[k], fmt::format("{}[{}]", s.key(name), k)));
+  return out;
+}
+
+std::vector<ExpectedDivergence> read_expected_divergences(const Section& root) {
+  std::vector<ExpectedDivergence> out;
+  const auto divergences = root.section_if("expected_divergences");
+  if (!divergences) return out;
+  for (const auto& [name, d] : divergences->subsections()) {
+    d.allow_only(kDivergenceKeys);
+    ExpectedDivergence e;
+    e.name = name;
+    e.code = d.string("code");
+    e.variant = d.text_or("variant", "");
+    e.metrics = read_string_list(d, "metrics", "metric names");
+    e.models = read_string_list(d, "models", "model names");
+    e.reason = d.string("reason");
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+std::map<std::string, std::string> read_notes(const Section& root) {
+  std::map<std::string, std::string> out;
+  const auto notes = root.section_if("notes");
+  if (!notes) return out;
+  for (const Entry& e : in_file_order(notes->table())) {
+    out[e.key] = notes->reader().string(*e.node, notes->key(e.key));
+  }
+  return out;
+}
+
+}  // namespace demcheck::scenario_detail
