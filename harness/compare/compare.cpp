@@ -1,4 +1,5 @@
 // Observables against closed forms and against other codes, graded with the scenario file's tolerances.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -15,15 +16,20 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kSweepCase = "sweep";
 
+// The tolerance of this metric for the row's model and code: one that names the code wins over one
+// that names no code (every code); a tolerance that lists models or codes applies to those only.
 const Tolerance* find_tolerance(const std::vector<Tolerance>& tolerances, const std::string& metric,
-                                const std::string& model) {
+                                const std::string& model, const std::string& code) {
+  auto names = [](const std::vector<std::string>& list, const std::string& name) {
+    return list.empty() || std::find(list.begin(), list.end(), name) != list.end();
+  };
+  const Tolerance* for_every_code = nullptr;
   for (const Tolerance& t : tolerances) {
-    if (t.metric != metric) continue;
-    if (t.models.empty()) return &t;
-    for (const std::string& m : t.models)
-      if (m == model) return &t;
+    if (t.metric != metric || !names(t.models, model) || !names(t.codes, code)) continue;
+    if (!t.codes.empty()) return &t;
+    if (for_every_code == nullptr) for_every_code = &t;
   }
-  return nullptr;
+  return for_every_code;
 }
 
 void append_note(std::string& note, const std::string& text) {
@@ -67,7 +73,7 @@ void add_rows(std::vector<Row>& rows, const Scenario& s, const Case& c, const st
     row.expected = e != expected.end() ? e->second.value : kNaN;
     row.reference = against.reference;
     row.tol = kNaN;
-    const Tolerance* tol = find_tolerance(*against.tolerances, metric, row.model);
+    const Tolerance* tol = find_tolerance(*against.tolerances, metric, row.model, code_label(row.code, row.variant));
     if (tol != nullptr && std::isfinite(row.expected)) {
       row.tol = tol->value;
       row.tol_kind = tol->kind;

@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <array>
 
+#include "demcheck/core/results.h"
 #include "harness/kinds/kinds.h"
+#include "harness/run/code_registry.h"
 #include "harness/scenario/scenario_parts.h"
 
 namespace demcheck::scenario_detail {
@@ -18,12 +20,20 @@ constexpr std::array<std::string_view, 9> kRunKeys{
 constexpr std::array<std::string_view, 3> kGravityKeys{"magnitude", "direction", "start_time"};
 constexpr std::array<std::string_view, 5> kObserveKeys{
     "stop_speed", "stop_spin", "window_start", "roll_tolerance", "saturation_tolerance"};
-constexpr std::array<std::string_view, 4> kToleranceKeys{"kind", "value", "models", "why"};
+constexpr std::array<std::string_view, 6> kToleranceKeys{"metric", "kind", "value", "models", "codes", "why"};
 constexpr std::array<std::string_view, 5> kDivergenceKeys{"code", "variant", "metrics", "models", "reason"};
 constexpr std::array<std::string_view, 2> kToleranceKinds{"abs", "rel"};
 
 constexpr IntBound kRecordEvery{1, std::numeric_limits<int>::max()};
 const Vec3 kDefaultGravityDirection{0.0, 0.0, -1.0};
+
+// The labels a tolerance's `codes` may name: the solver and every registered code ("lammps",
+// "lammps (naive)", ...), as the rows' code and variant print them.
+std::vector<std::string> code_labels() {
+  std::vector<std::string> labels{"solver"};
+  for (const ReferenceCode& code : registered_codes()) labels.push_back(code_label(code.name, code.variant));
+  return labels;
+}
 
 std::vector<std::string_view> model_names(const std::vector<NormalModel>& models) {
   std::vector<std::string_view> names;
@@ -126,10 +136,12 @@ std::vector<Tolerance> read_tolerances(const Section& root, const std::vector<No
   const auto tolerances = root.section_if(section);
   if (!tolerances) return out;
   const std::vector<std::string_view> run_models = model_names(models);
-  for (const auto& [metric, t] : tolerances->subsections()) {
+  const std::vector<std::string> owned_labels = code_labels();
+  const std::vector<std::string_view> labels(owned_labels.begin(), owned_labels.end());
+  for (const auto& [name, t] : tolerances->subsections()) {
     t.allow_only(kToleranceKeys);
     Tolerance tol;
-    tol.metric = metric;
+    tol.metric = t.find("metric") != nullptr ? t.string("metric") : std::string(name);
     const toml::node* kind = t.find("kind");
     if (kind == nullptr) t.fail_missing("kind", expect_one_of(kToleranceKinds));
     tol.kind = kToleranceKinds[t.reader().choice(*kind, t.key("kind"), kToleranceKinds)];
@@ -151,6 +163,20 @@ std::vector<Tolerance> read_tolerances(const Section& root, const std::vector<No
                              fmt::format("expected each model at most once, got \"{}\" again", name));
         }
         tol.models.push_back(name);
+      }
+    }
+    if (const toml::node* list = t.find("codes")) {
+      const std::string expected = "a non-empty array of code labels (" + join(labels) + ")";
+      const toml::array& array = t.reader().array(*list, t.key("codes"), expected);
+      for (std::size_t k = 0; k < array.size(); ++k) {
+        const std::string key = fmt::format("{}[{}]", t.key("codes"), k);
+        const std::string label = t.reader().string(array[k], key);
+        if (std::find(labels.begin(), labels.end(), std::string_view(label)) == labels.end()) {
+          t.reader().fail_at(array[k], key,
+                             fmt::format("expected a code label ({}), got {}{}", join(labels),
+                                         describe(array[k]), did_you_mean(label, labels)));
+        }
+        tol.codes.push_back(label);
       }
     }
     tol.why = t.string("why");

@@ -42,10 +42,11 @@ struct BodySpec {
 // A tolerance on one metric, as stated in the scenario file. Models not listed are reported
 // (status "info"), not asserted.
 struct Tolerance {
-  std::string metric;
+  std::string metric;              // the key `metric`, else the table's name
   std::string kind = "abs";        // "abs" | "rel"
   double value = 0.0;
   std::vector<std::string> models; // empty = all models
+  std::vector<std::string> codes;  // empty = every code; else code labels, "lammps" or "lammps (naive)"
   std::string why;                 // the reason for the value, as written in the file
 };
 
