@@ -652,6 +652,29 @@ TEST(ScenarioErrors, ModelsBodiesAndTolerancesRules) {
       << skew;
 }
 
+// A tolerance that names its metric and its codes: two tables can hold one metric, one of them for
+// LAMMPS alone; a code label the registry does not know is an error naming the line and the key.
+TEST(ScenarioTolerances, MetricAndCodes) {
+  const Scenario s = parse_scenario(
+      with_appended("[cross_tolerances.e_out]\nkind = \"abs\"\nvalue = 2e-3\nwhy = \"all\"\n"
+                    "[cross_tolerances.lammps_e_out]\nmetric = \"e_out\"\ncodes = [\"lammps\", \"lammps (naive)\"]\n"
+                    "kind = \"abs\"\nvalue = 1e-7\nwhy = \"same laws\"\n"),
+      "ok.toml");
+  ASSERT_EQ(s.cross_tolerances.size(), 2u);
+  EXPECT_EQ(s.cross_tolerances[0].metric, "e_out");
+  EXPECT_TRUE(s.cross_tolerances[0].codes.empty());
+  EXPECT_EQ(s.cross_tolerances[1].metric, "e_out");
+  EXPECT_EQ(s.cross_tolerances[1].codes, (std::vector<std::string>{"lammps", "lammps (naive)"}));
+  EXPECT_EQ(s.cross_tolerances[1].value, 1e-7);
+  const std::string message = error_of(with_appended(
+      "[cross_tolerances.x]\nmetric = \"e_out\"\ncodes = [\"lamps\"]\nkind = \"abs\"\nvalue = 1e-7\nwhy = \"y\"\n"));
+  EXPECT_EQ(message.rfind("bad.toml:29: cross_tolerances.x.codes[0]: expected a code label (solver, lammps, "
+                          "lammps (naive), yade, bullet, chrono-recorded), got \"lamps\"; did you mean lammps?",
+                          0),
+            0u)
+      << message;
+}
+
 TEST(ScenarioErrors, FileNamesInMessages) {
   const std::string bad = (std::filesystem::path(testing::TempDir()) /
                            ("demcheck_scenario_bad_radius_" + std::to_string(::getpid()) + ".toml"))
