@@ -92,6 +92,20 @@ TEST(HertzImpact, MaxOverlapAndContactTime) {
   expect_rel(hertz_contact_time(0.5, 0.25, same_material_young, 2.0), 0.016676943256, hand_rel);
 }
 
+TEST(FloresImpact, RestitutionOfTheLaw) {
+  // Small damping, by hand (physics.md eq. (71a)): e' = sqrt(1 - 4c/3) + O(c^2), c = 8/5 (1-e)/e.
+  // e = 0.9999: c = 1.6e-4 / 0.9999 = 1.600160e-4; 1 - 4c/3 = 0.999786645; sqrt = 0.99989332.
+  expect_rel(flores_restitution(0.9999, 2.0, 2.0), 0.99989332, 1e-7);
+  // e = 1 is clamped to 1 - eps: no damping, e' = 1.
+  EXPECT_NEAR(flores_restitution(1.0, 2.0, 2.0), 1.0, 1e-9);
+  // A slower impact than v_c is damped less: c scales with v / v_o (eq. (22)).
+  EXPECT_GT(flores_restitution(0.5, 1.0, 2.0), flores_restitution(0.5, 2.0, 2.0));
+  EXPECT_EQ(flores_restitution(0.5, 4.0, 2.0), flores_restitution(0.5, 2.0, 2.0));  // v_o = v: scale-free
+  // Below e = 0.8 the law returns less than e (Flores et al. 2011): e = 0.5 gives 0.4704448, from an
+  // independent integration (a Python RK4 at steps 1e-4 and 5e-5 agreeing to 1e-13).
+  expect_rel(flores_restitution(0.5, 2.0, 2.0), 0.47044477932665, 1e-10);
+}
+
 TEST(ObliqueImpact, ThresholdSpinAndTangentialRestitution) {
   // atan(3.5 * 0.3 * 2) = atan(2.1) = 64.5367 deg (physics.md: 64.54)
   expect_printed(threshold_angle(0.3, 1.0) / deg, 64.54, 0.01);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -45,6 +46,37 @@ double hertz_contact_time(double effective_mass, double effective_radius, double
   const double base = effective_mass * effective_mass /
                       (effective_radius * effective_young * effective_young * impact_speed);
   return hertz_contact_time_coefficient * std::pow(base, 0.2);
+}
+
+// physics.md eq. (71a): with x = delta / L, L = (M v^2 / k_n)^(2/5) and s = t v / L, law (20) becomes
+// x'' = -x^(3/2) (1 + c x'), c = 8/5 (1 - e)/e (v / v_o), x(0) = 0, x'(0) = 1; e' = -x' where x
+// returns to 0. M, R, E* and v drop out: e' depends on e and v / v_o only.
+double flores_restitution(double restitution, double impact_speed, double characteristic_speed) {
+  // physics.md eq. (23): e in [0.01, 1 - eps]; eq. (22): v_o = max(v, v_c)
+  const double e = std::clamp(restitution, 0.01, 1.0 - std::numeric_limits<double>::epsilon());
+  const double reference_speed = std::max(impact_speed, characteristic_speed);
+  const double c = 1.6 * (1.0 - e) / e * (impact_speed / reference_speed);
+  constexpr double h = 1e-4;
+  constexpr int max_steps = 10'000'000;  // the scaled contact lasts about 3.2 (e = 1) to 10 units
+  auto acceleration = [c](double x, double v) { return x > 0.0 ? -std::pow(x, 1.5) * (1.0 + c * v) : 0.0; };
+  double x = 0.0, v = 1.0;
+  for (int step = 0; step < max_steps; ++step) {
+    const double a1 = acceleration(x, v);
+    const double x2 = x + 0.5 * h * v, v2 = v + 0.5 * h * a1, a2 = acceleration(x2, v2);
+    const double x3 = x + 0.5 * h * v2, v3 = v + 0.5 * h * a2, a3 = acceleration(x3, v3);
+    const double x4 = x + h * v3, v4 = v + h * a3, a4 = acceleration(x4, v4);
+    const double x_next = x + h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4);
+    const double v_next = v + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+    if (x_next <= 0.0 && v_next < 0.0) {
+      // The end of contact between the two steps, by linear interpolation of x; the force there is
+      // of order x^(3/2) ~ 0, so v barely changes across the step.
+      const double f = x / (x - x_next);
+      return -(v + f * (v_next - v));
+    }
+    x = x_next;
+    v = v_next;
+  }
+  throw std::runtime_error("flores_restitution: the contact did not end");
 }
 
 // physics.md eq. (73): phi_th = atan(7/2 mu (1 + e))

@@ -48,6 +48,14 @@ double hertz_max_overlap(double effective_mass, double effective_radius, double 
 double hertz_contact_time(double effective_mass, double effective_radius, double effective_young,
                           double impact_speed);
 
+// ---- Test 3, normal impact: the restitution the Flores law returns (physics.md eq. (71a)) ----------
+// Flores' hysteresis damping (physics.md eqs. (20)-(22)) returns e' = e only for e near 1. Its own
+// e' follows from the one-dimensional contact alone, scaled free of M, k_n and v: integrated here
+// (classical Runge-Kutta, step 1e-4 of the scaled time, the end of contact interpolated), to about
+// 1e-12. `impact_speed` is the relative normal speed when the contact begins, `characteristic_speed`
+// the scenario's v_c (v_o = max of the two, eq. (22)); e is clamped as eq. (23) says.
+double flores_restitution(double restitution, double impact_speed, double characteristic_speed);
+
 // ---- Test 4, oblique impact of a non-rotating sphere on a plate (physics.md sec. 7.4) -----------------
 // physics.md eq. (73): phi_th = atan(7/2 mu (1 + e)) [rad], from the plate normal.
 double threshold_angle(double friction, double restitution);
