@@ -128,6 +128,13 @@ double flat_contact_radius(double radius, double overlap) {
   return std::sqrt(2.0 * radius * overlap - overlap * overlap);
 }
 
+// physics.md eq. (53): the circle where the two spheres' surfaces intersect, at x_c from i's centre.
+double sphere_contact_radius(double radius_i, double radius_j, double overlap) {
+  const double distance = radius_i + radius_j - overlap;
+  const double x_c = (radius_i * radius_i - radius_j * radius_j) / (2.0 * distance) + 0.5 * distance;
+  return std::sqrt(std::max(0.0, radius_i * radius_i - x_c * x_c));
+}
+
 double contact_radius_of(const BodySpec& b) {
   switch (b.shape) {
     case Shape::sphere: return b.radius;

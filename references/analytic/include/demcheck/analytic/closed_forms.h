@@ -21,6 +21,7 @@ using parameterisation::effective_radius;
 using parameterisation::effective_shear;
 using parameterisation::effective_young;
 using parameterisation::flat_contact_radius;
+using parameterisation::sphere_contact_radius;
 using parameterisation::hertz_stiffness;
 using parameterisation::hooke_damping;
 using parameterisation::hooke_stiffness;

@@ -78,8 +78,11 @@ double normal_stiffness(NormalModel model, const PairStiffness& pair);
 // Static overlap under a steady compressive load F (damping and cohesion play no part at rest):
 // Hooke d = F / k_n; Hertz and Flores d = (F / k_n)^(2/3).
 double static_overlap(NormalModel model, double load, const PairStiffness& pair);
-// Against a flat plate, the contact radius r_c = sqrt(2 r d - d^2).
+// Against a flat plate, the contact radius r_c = sqrt(2 r d - d^2) (physics.md eq. (54)).
 double flat_contact_radius(double radius, double overlap);
+// Two spheres (physics.md eq. (53)): r_c = sqrt(r_i^2 - x_c^2), x_c = (r_i^2 - r_j^2)/(2 D) + D/2, with
+// D = r_i + r_j - d the distance of the centres; r_c^2 clamped at 0.
+double sphere_contact_radius(double radius_i, double radius_j, double overlap);
 
 // ---- The pair of two bodies of a Case ----------------------------------------------------
 // A plate has infinite radius; a plate or a body that forces do not move (fixed, prescribed) has
