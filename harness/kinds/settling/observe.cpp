@@ -2,6 +2,7 @@
 // total forces is measured the same (docs/physics.md sec. 8.3).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -108,6 +109,9 @@ void container_load(const Case& c, const Trajectory& t, std::size_t settled, dou
 // packing_fraction    sphere volume over cross-section x bed_height (a box container only)
 // coordination_number sphere-sphere contacts per sphere in the last frame, 2 C / N
 // escaped             spheres whose centre is behind some plate in the last frame (0 for a container that holds)
+// tangential_off_plane_max  the largest |F_t . n| / |F_t| over the recorded contacts with a friction
+//                     force: 0 when the stored displacement is carried into each step's tangent plane
+//                     (physics.md eq. (31)); the bed's contacts turn as it settles
 void observe(const Case& c, const Trajectory& t, Observables& o) {
   const Frame& last = t.frames.back();
   const double g = c.gravity.norm();
@@ -150,6 +154,17 @@ void observe(const Case& c, const Trajectory& t, Observables& o) {
                        s.overlap > 0.0;
   o.values["coordination_number"] = spheres > 0 ? 2.0 * static_cast<double>(sphere_contacts) / static_cast<double>(spheres) : kNaN;
   o.values["escaped"] = static_cast<double>(escaped);
+  double off_plane = 0.0;
+  long with_friction = 0;
+  for (const Frame& f : t.frames)
+    for (const ContactSample& s : f.contacts) {
+      const double magnitude = s.tangential_force.norm();
+      if (magnitude == 0.0) continue;
+      ++with_friction;
+      off_plane = std::max(off_plane, std::abs(s.tangential_force.dot(s.normal)) / magnitude);
+    }
+  o.values["tangential_off_plane_max"] = with_friction > 0 ? off_plane : kNaN;
+  if (with_friction == 0) o.notes["tangential_off_plane_max"] = "no recorded contact carries a friction force";
 }
 
 }  // namespace demcheck::kinds::settling
