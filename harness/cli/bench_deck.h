@@ -1,4 +1,4 @@
-// The throughput benchmark's deck (issue: many bodies): glass beads of physics.md sec. 8 on a simple cubic
+// The throughput benchmark's deck (many bodies): glass beads of physics.md sec. 8 on a simple cubic
 // lattice at 0.999 d in a closed box, so that every sphere really overlaps its lattice neighbours
 // (~6 contacts each; at exactly d LAMMPS would count touching pairs without a force), under
 // gravity, Hertz with Mindlin history and rolling friction, dt = 1 us. One value feeds both codes:
