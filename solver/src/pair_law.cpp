@@ -27,7 +27,10 @@ double contact_radius_of(const Body& b) {
   return kInfinity;
 }
 
-constexpr double kHertzContactTimeCoefficient = 2.87;  // t_c = 2.87 (M^2/(R E*^2 v))^(1/5)
+// physics.md eq. (71): t_c = C (M^2/(R E*^2 v))^(1/5), C = 2 (2/5) B(2/5, 1/2) (15/16)^(2/5) = 2.8682657
+// (the paper's 2.87 is rounded).
+const double kHertzContactTimeCoefficient =
+    2.0 * 0.4 * std::tgamma(0.4) * std::tgamma(0.5) / std::tgamma(0.9) * std::pow(15.0 / 16.0, 0.4);
 
 // Every sub-model of the pair declares whether it acts beyond contact (sub_model.h). This solver finds
 // a contact where two bodies overlap, so a law that pulls at a gap is refused once, here, instead of

@@ -91,7 +91,7 @@ TEST(Cli, HelpOnEveryCommand) {
 namespace {
 
 TEST(Cli, TimeStepAboveAFifteenthOfTheContactTimeIsAWarning) {
-  // Hertz, M = 0.5, R = 0.25, v_c = 1: t_c = 2.87 (0.25 / (0.25 * 274725^2 * 1))^(1/5) = 19.2 ms,
+  // Hertz, M = 0.5, R = 0.25, v_c = 1: t_c = 2.868 (0.25 / (0.25 * 274725^2 * 1))^(1/5) = 19.2 ms,
   // so t_c / 15 = 1.28 ms; dt = 2 ms must be flagged (physics.md sec. 6.3), and the run still completes.
   const fs::path dir = fresh_dir("dt_warning");
   std::ofstream(dir / "coarse.toml") << ScenarioText(kImpact).set("run.dt", "2e-3").str();

@@ -64,7 +64,7 @@ TEST(EndToEnd, FloresFallsBelowTheInputRestitution) {
 TEST(EndToEnd, HertzElasticImpactContactTimeAndOverlap) {
   const Case c = case_of("3_normal_impact.toml", NormalModel::hertz, "e=1.000", kCoarseDt);
   const Observables o = observe(c);
-  // physics.md sec. 7.3: within 1% of the Hertz closed forms (2.87 is itself rounded by 6e-4).
+  // physics.md sec. 7.3: within 1% of the Hertz closed forms.
   EXPECT_NEAR(o.values.at("contact_time") / expected(c, "contact_time"), 1.0, 1e-2);
   EXPECT_NEAR(o.values.at("max_overlap") / expected(c, "max_overlap"), 1.0, 1e-2);
 }

@@ -74,7 +74,7 @@ TEST(Predict, NormalImpactHertzElastic) {
   EXPECT_EQ(p.at("e_out").value, 1.0);
   // R = 0.25, M = 0.5, v = 2: the values of HertzImpact.MaxOverlapAndContactTime
   expect_rel(p.at("max_overlap").value, 0.011325387243, hand_rel);
-  expect_rel(p.at("contact_time").value, 0.016676943256, hand_rel);
+  expect_rel(p.at("contact_time").value, 0.016666865613, hand_rel);
 }
 
 TEST(Predict, NormalImpactMixesRestitutionByMinimum) {
@@ -126,8 +126,10 @@ TEST(Predict, Sliding) {
   const Case c = make_case(TestKind{"sliding"}, NormalModel::hooke, paper_material(0.0, 0.5),
                            {plate(), box}, down);
   const auto p = predict(c);
-  expect_rel(p.at("distance").value, 2.5484199796, hand_rel);
-  expect_rel(p.at("stop_time").value, 1.0193679918, hand_rel);
+  // To the stop speed v_s = 1e-3 m/s (physics.md eqs. (77a), (78a)): (25 - 1e-6) / 9.81 = 2.5484198777 m,
+  // (5 - 1e-3) / 4.905 = 1.0191641182 s
+  expect_rel(p.at("distance").value, 2.5484198777, hand_rel);
+  expect_rel(p.at("stop_time").value, 1.0191641182, hand_rel);
 }
 
 TEST(Predict, Rolling) {
@@ -139,8 +141,10 @@ TEST(Predict, Rolling) {
   ASSERT_EQ(p.size(), 6u);  // five closed forms and the zero torque spread
   expect_rel(p.at("slip_end_time").value, 0.18533963488, hand_rel);
   expect_rel(p.at("slip_end_speed").value, 5.0 / 11.0, 1e-12);
-  expect_rel(p.at("stop_time").value, 0.50968399592, hand_rel);
-  expect_rel(p.at("stop_distance").value, 0.20850708924, hand_rel);
+  // To v_s = 1e-3 m/s at a = 0.981 / 0.7 = 1.4014286 m/s^2 (physics.md eq. (82a)):
+  // 0.50968399592 - 1e-3 / a = 0.50897043833 s; 0.20850708924 - 1e-6 / (2 a) = 0.20850673246 m
+  expect_rel(p.at("stop_time").value, 0.50897043833, hand_rel);
+  expect_rel(p.at("stop_distance").value, 0.20850673246, hand_rel);
   expect_rel(p.at("rolling_torque_mean").value, 0.981, 1e-15);  // 0.2 * 0.5 * 1 * 9.81
 }
 
@@ -153,7 +157,8 @@ TEST(Predict, SpinningHertzAndHooke) {
   auto p = predict(c);
   expect_rel(p.at("static_overlap").value, 1.127797432e-3, hand_rel);
   expect_rel(p.at("spin_torque_mean").value, 0.06585208309, hand_rel);
-  expect_rel(p.at("spin_stop_time").value, 1.51855484759, hand_rel);
+  // To w_s = 1e-3 rad/s (physics.md eq. (85a)): 1.51855484759 * 0.999 = 1.51703629274 s
+  expect_rel(p.at("spin_stop_time").value, 1.51703629274, hand_rel);
   c.model = NormalModel::hooke;  // v_c = 1 m/s (Case default)
   p = predict(c);
   expect_rel(p.at("static_overlap").value, 5.476954508e-4, hand_rel);

@@ -87,9 +87,11 @@ TEST(HertzImpact, MaxOverlapAndContactTime) {
   // E* sqrt(R) = 274725.27 * 0.5 = 137362.64; 15 * 0.5 * 4 / (16 * 137362.64) = 30 / 2197802.2
   //   = 1.365e-5; (1.365e-5)^(2/5) = 0.011325387
   expect_rel(hertz_max_overlap(0.5, 0.25, same_material_young, 2.0), 0.011325387243, hand_rel);
-  // M^2 / (R E*^2 v) = 0.25 / (0.25 * 7.5474e10 * 2) = 6.6248e-12; ^(1/5) = 5.81078e-3;
-  // * 2.87 = 0.016676943
-  expect_rel(hertz_contact_time(0.5, 0.25, same_material_young, 2.0), 0.016676943256, hand_rel);
+  // M^2 / (R E*^2 v) = 0.25 / (0.25 * 7.5474e10 * 2) = 6.6248e-12; ^(1/5) = 5.8107816e-3;
+  // * C = 2 (2/5) B(2/5, 1/2) (15/16)^(2/5) = 2.8682657 (B(2/5, 1/2) = 3.6790940: Gamma(0.4) = 2.2181595,
+  // Gamma(0.5) = 1.7724539, Gamma(0.9) = 1.0686287) = 0.016666866. The paper's rounded 2.87 gave
+  // 0.016676943, 6.0e-4 high.
+  expect_rel(hertz_contact_time(0.5, 0.25, same_material_young, 2.0), 0.016666865613, hand_rel);
 }
 
 TEST(FloresImpact, RestitutionOfTheLaw) {

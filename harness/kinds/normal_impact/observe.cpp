@@ -7,20 +7,41 @@ namespace demcheck::kinds::normal_impact {
 
 using obs::kNaN;
 
+namespace {
+
+// The body that moves (the first free one) and the body it hits (the first other sphere, else the
+// plate), as the closed forms choose them.
+int partner_of(const Case& c, int moving) {
+  for (std::size_t k = 0; k < c.bodies.size(); ++k)
+    if (static_cast<int>(k) != moving && c.bodies[k].shape == Shape::sphere) return static_cast<int>(k);
+  return obs::plate_body(c);
+}
+
+}  // namespace
+
 // docs/physics.md sec. 7.3: e' = -(v_j' - v_i') . n0 / ((v_j - v_i) . n0), n0 the initial line of
-// centres, the "after" state being the last frame: free flight once the bodies have separated (the
-// run lasts past the contact). If they still overlap at the end, e' is the residual separation speed
-// (~0 for e = 0). This needs no recorded contact frame, so a rigid code whose impact lasts less than
-// one recorded frame is measured the same way. The contact time and the maximum overlap come from the
-// gap |x_j - x_i| - r_i - r_j over the frames, its two zero crossings interpolated linearly.
+// centres (against a plate, its normal), the "after" state being the last frame: free flight once the
+// bodies have separated (the run lasts past the contact). If they still overlap at the end, e' is the
+// residual separation speed (~0 for e = 0). This needs no recorded contact frame, so a rigid code
+// whose impact lasts less than one recorded frame is measured the same way. The contact time and the
+// maximum overlap come from the gap over the frames, its two zero crossings interpolated linearly:
+// |x_j - x_i| - r_i - r_j between two spheres, (x_i - x_p) . n_p - r_i against a plate (any point of
+// its plane may be its position).
 void observe(const Case& c, const Trajectory& t, Observables& o) {
-  const int i = 0, j = 1;
-  const double radii = c.bodies[i].radius + c.bodies[j].radius;
+  const int i = obs::moving_body(c);
+  const int j = partner_of(c, i);
+  if (j < 0) return;
+  const bool plate = c.bodies[j].shape == Shape::plate;
   const Frame& first = t.frames.front();
   const Frame& last = t.frames.back();
-  const Vec3 line = (first.bodies[j].position - first.bodies[i].position).normalized();
+  const Vec3 plate_normal = plate ? Vec3(c.bodies[j].normal.normalized()) : Vec3(Vec3::UnitZ());
+  // From i towards j: against a plate, into it.
+  const Vec3 line = plate ? Vec3(-plate_normal) : Vec3((first.bodies[j].position - first.bodies[i].position).normalized());
   auto approach = [&](const Frame& f) { return (f.bodies[j].velocity - f.bodies[i].velocity).dot(line); };
-  auto gap = [&](const Frame& f) { return (f.bodies[j].position - f.bodies[i].position).norm() - radii; };
+  auto gap = [&](const Frame& f) {
+    if (plate) return (f.bodies[i].position - f.bodies[j].position).dot(plate_normal) - c.bodies[i].radius;
+    return (f.bodies[j].position - f.bodies[i].position).norm() - c.bodies[i].radius - c.bodies[j].radius;
+  };
   if (gap(last) > 0.0 && approach(last) <= 0.0) {
     o.values["e_out"] = kNaN;
     o.notes["e_out"] = "the bodies never touched";

@@ -31,7 +31,7 @@ Expectations predict(const Case& c) {
   if (impact_speed <= 0.0) return out;
   out["contact_time"] = {
       hertz_contact_time(p.effective_mass, p.effective_radius, p.effective_young, impact_speed),
-      "Hertz contact time 2.87 (M^2/(R E*^2 v))^(1/5), k_n of physics.md eq. (17)"};
+      "Hertz contact time 2.8682657 (M^2/(R E*^2 v))^(1/5) (physics.md eq. (71)), k_n of physics.md eq. (17)"};
   out["max_overlap"] = {
       hertz_max_overlap(p.effective_mass, p.effective_radius, p.effective_young, impact_speed),
       "Hertz (15 M v^2 / (16 E* sqrt(R)))^(2/5), k_n of physics.md eq. (17)"};

@@ -11,7 +11,10 @@ using obs::kNaN;
 
 // docs/physics.md sec. 7.4, eq. 76: e_t = v_t' . t0 / |v_t0| of the centre (Wu et al. 2003), e_n
 // likewise along the plate normal, omega' = |w'|; slid_throughout = 1 if the Coulomb clip was active
-// at every recorded step of the contact (record_every = 1 makes that every step).
+// at every recorded step of the contact at which the normal force pushes the bodies apart
+// (record_every = 1 makes that every such step). A damped contact ends with a short attraction, the
+// dashpot outweighing the spring (physics.md sec. 2.6); there |F_n| is small and passes through 0, the
+// clip lets a weak spring force through, and those steps say nothing of whether the impact slid.
 void observe(const Case& c, const Trajectory& t, Observables& o) {
   const int body = obs::moving_body(c);
   const int plate = obs::plate_body(c);
@@ -35,7 +38,7 @@ void observe(const Case& c, const Trajectory& t, Observables& o) {
   bool slid = true;
   for (std::size_t k = span.begin; k < span.end; ++k)
     for (const ContactSample& s : t.frames[k].contacts)
-      if (obs::joins(s, body, plate)) slid = slid && s.sliding;
+      if (obs::joins(s, body, plate) && s.normal_force.dot(s.normal) > 0.0) slid = slid && s.sliding;
   o.values["slid_throughout"] = slid ? 1.0 : 0.0;
 }
 

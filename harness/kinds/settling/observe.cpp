@@ -109,9 +109,11 @@ void container_load(const Case& c, const Trajectory& t, std::size_t settled, dou
 // packing_fraction    sphere volume over cross-section x bed_height (a box container only)
 // coordination_number sphere-sphere contacts per sphere in the last frame, 2 C / N
 // escaped             spheres whose centre is behind some plate in the last frame (0 for a container that holds)
-// tangential_off_plane_max  the largest |F_t . n| / |F_t| over the recorded contacts with a friction
-//                     force: 0 when the stored displacement is carried into each step's tangent plane
-//                     (physics.md eq. (31)); the bed's contacts turn as it settles
+// tangential_off_plane_max  the largest |F_t . n| / (|F_n| + |F_t|) over the recorded contacts with a
+//                     friction force: 0 when the stored displacement is carried into each step's
+//                     tangent plane (physics.md eq. (95a)); the bed's contacts turn as it settles. Over
+//                     |F_n| + |F_t| rather than |F_t|: a nearly vanishing F_t split off a contact force
+//                     (a code that reports only the total) would show its round-off
 void observe(const Case& c, const Trajectory& t, Observables& o) {
   const Frame& last = t.frames.back();
   const double g = c.gravity.norm();
@@ -161,7 +163,7 @@ void observe(const Case& c, const Trajectory& t, Observables& o) {
       const double magnitude = s.tangential_force.norm();
       if (magnitude == 0.0) continue;
       ++with_friction;
-      off_plane = std::max(off_plane, std::abs(s.tangential_force.dot(s.normal)) / magnitude);
+      off_plane = std::max(off_plane, std::abs(s.tangential_force.dot(s.normal)) / (s.normal_force.norm() + magnitude));
     }
   o.values["tangential_off_plane_max"] = with_friction > 0 ? off_plane : kNaN;
   if (with_friction == 0) o.notes["tangential_off_plane_max"] = "no recorded contact carries a friction force";

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "demcheck/analytic/case_values.h"
@@ -28,7 +29,9 @@ Expectations predict(const Case& c) {
                                            : "r_c = sqrt(r_i^2 - x_c^2) of two spheres (physics.md eqs. (52), (53))";
   return {{"static_overlap", {overlap, "static overlap under m g, k_n of physics.md sec. 2"}},
           {"spin_torque_mean", {torque, "mu_t r_c m g, " + radius_note}},
-          {"spin_stop_time", {spin_stop_time(inertia, spin, torque), "I w0 / (mu_t r_c m g) (physics.md sec. 7.7)"}},
+          {"spin_stop_time",
+           {spin_stop_time(inertia, spin - std::min(c.observe.stop_spin, spin), torque),
+            "I (w0 - w_s) / (mu_t r_c m g), w_s = observe.stop_spin (physics.md eqs. (85), (85a))"}},
           // The model's torque is constant while the sphere spins: zero relative spread.
           {"spin_torque_spread", {0.0, "constant M_t while spinning (Sunday et al. 2020, sec. 4.1.7)"}}};
 }

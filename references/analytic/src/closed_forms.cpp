@@ -11,8 +11,10 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-// 2.87: Hertz contact-time coefficient (integral of the elastic Hertz collision).
-constexpr double hertz_contact_time_coefficient = 2.87;
+// physics.md eq. (71): the Hertz contact-time coefficient C = 2 (2/5) B(2/5, 1/2) (15/16)^(2/5), with
+// B(a, b) = Gamma(a) Gamma(b) / Gamma(a + b): 2.8682657 (the paper's 2.87 is rounded, 6.0e-4 high).
+const double hertz_contact_time_coefficient =
+    2.0 * 0.4 * std::tgamma(0.4) * std::tgamma(0.5) / std::tgamma(0.9) * std::pow(15.0 / 16.0, 0.4);
 // e below this uses ln(eps) (physics.md sec. 2.5): the double machine epsilon, as Chrono does.
 constexpr double restitution_floor = std::numeric_limits<double>::epsilon();
 
@@ -40,7 +42,7 @@ double hertz_max_overlap(double effective_mass, double effective_radius, double 
   return std::pow(15.0 * effective_mass * impact_speed * impact_speed / (16.0 * e_sqrt_r), 0.4);
 }
 
-// t_c = 2.87 (M^2 / (R E*^2 v))^(1/5)
+// t_c = C (M^2 / (R E*^2 v))^(1/5), C = 2.8682657 (physics.md eq. (71))
 double hertz_contact_time(double effective_mass, double effective_radius, double effective_young,
                           double impact_speed) {
   const double base = effective_mass * effective_mass /

@@ -74,7 +74,7 @@ PairCoefficients mix(const Material& a, const Material& b, double radius_eff);
 PairLaw make_pair_law(const Body& i, const Body& j, const Settings& settings);
 
 // The contact duration of a pair that can touch (physics.md sec. 6.3): Hooke t_c = pi sqrt(M/(k_n(1 - xi^2))),
-// Hertz and Flores the elastic Hertz time 2.87 (M^2/(R E*^2 v_c))^(1/5) at v_c.
+// Hertz and Flores the elastic Hertz time 2.8682657 (M^2/(R E*^2 v_c))^(1/5) at v_c.
 double contact_time(const PairLaw& pair, NormalModel model);
 
 }  // namespace demcheck::solver

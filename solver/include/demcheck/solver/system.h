@@ -76,7 +76,7 @@ class System {
   double kinetic_energy() const;
 
   // The shortest contact duration of any body pair (physics.md sec. 6.3): Hooke t_c = pi sqrt(M/(k_n(1 - xi^2))),
-  // Hertz and Flores the elastic Hertz time 2.87 (M^2/(R E*^2 v_c))^(1/5) at v_c.
+  // Hertz and Flores the elastic Hertz time 2.8682657 (M^2/(R E*^2 v_c))^(1/5) at v_c.
   double shortest_contact_time() const;
 
  private:
