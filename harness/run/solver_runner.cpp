@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "harness/run/solver_runner.h"
@@ -79,14 +80,41 @@ Frame record(const solver::ParticleSystem& system, double launch_time) {
   return f;
 }
 
+// The fastest approach a case can have (physics.md eq. (61a)): the largest relative speed of two
+// bodies' surface points at the launch, |v_i - v_j| + |w_i| r_i + |w_j| r_j, plus what gravity can add
+// in a fall across the height H that the bodies' positions span along g, sqrt(2 |g| H).
+double fastest_approach(const Case& c) {
+  auto reach = [](const BodySpec& b) { return b.shape == Shape::sphere ? b.radius : b.half_extents.norm(); };
+  double fastest = 0.0;
+  for (std::size_t i = 0; i < c.bodies.size(); ++i)
+    for (std::size_t j = i + 1; j < c.bodies.size(); ++j) {
+      const BodySpec& a = c.bodies[i];
+      const BodySpec& b = c.bodies[j];
+      const double spin = (a.shape == Shape::plate ? 0.0 : a.angular_velocity.norm() * reach(a)) +
+                          (b.shape == Shape::plate ? 0.0 : b.angular_velocity.norm() * reach(b));
+      fastest = std::max(fastest, (a.velocity - b.velocity).norm() + spin);
+    }
+  const double g = c.gravity.norm();
+  if (g == 0.0 || c.bodies.empty()) return fastest;
+  const Vec3 down = c.gravity / g;
+  double lowest = c.bodies.front().position.dot(down), highest = lowest;
+  for (const BodySpec& b : c.bodies) {
+    lowest = std::min(lowest, b.position.dot(down));
+    highest = std::max(highest, b.position.dot(down));
+  }
+  return fastest + std::sqrt(2.0 * g * (highest - lowest));
+}
+
 // The time-step check (physics.md sec. 6.3), settling, the launch, then the recorded run: the same for both paths.
 template <class Path>
 void run_steps(Path& system, const Case& c, RunOutput& out) {
-  const double contact_time = system.shortest_contact_time();
+  const double impact_speed = fastest_approach(c);
+  const double contact_time = system.shortest_contact_time(impact_speed);
   if (c.dt > contact_time / kStepsPerContactTime) {
     out.warnings.push_back(fmt::format(
-        "{}: run.dt = {:g} s is larger than t_c/15 = {:g} s of the stiffest contact (physics.md sec. 6.3)",
-        c.source_file, c.dt, contact_time / kStepsPerContactTime));
+        "{}: run.dt = {:g} s is larger than t_c/15 = {:g} s of the stiffest contact, undamped, at the fastest "
+        "approach the case can have ({:g} m/s; physics.md sec. 6.3)",
+        c.source_file, c.dt, contact_time / kStepsPerContactTime, impact_speed));
   }
   const bool settle = c.settle_time > 0.0;
   const long settle_steps = std::lround(c.settle_time / c.dt);

@@ -79,16 +79,15 @@ PairCoefficients mix(const Material& a, const Material& b, double radius_eff) {
   return p;
 }
 
-double contact_time(const PairLaw& pair, NormalModel model) {
+// physics.md eqs. (58), (60), (61): the stiffest the pair can be, undamped (damping lengthens a
+// contact and would hide a step too coarse for its spring), at the fastest impact (a Hertz contact
+// is shorter the faster it is hit).
+double contact_time(const PairLaw& pair, NormalModel model, double impact_speed) {
   const PairProperties& p = pair.properties;
-  if (model == NormalModel::hooke) {
-    const double k = pair.law.normal.stiffness;
-    const double xi = pair.law.normal.damping / std::sqrt(4.0 * p.mass_eff * k);
-    return xi < 1.0 ? kPi * std::sqrt(p.mass_eff / (k * (1.0 - xi * xi))) : kInfinity;
-  }
+  if (model == NormalModel::hooke) return kPi * std::sqrt(p.mass_eff / pair.law.normal.stiffness);
+  const double speed = std::max(impact_speed, p.characteristic_velocity);
   return kHertzContactTimeCoefficient *
-         std::pow(p.mass_eff * p.mass_eff / (p.radius_eff * p.young_eff * p.young_eff * p.characteristic_velocity),
-                  0.2);
+         std::pow(p.mass_eff * p.mass_eff / (p.radius_eff * p.young_eff * p.young_eff * speed), 0.2);
 }
 
 PairLaw make_pair_law(const Body& i, const Body& j, const Settings& settings) {

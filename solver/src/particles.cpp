@@ -118,7 +118,7 @@ ParticleSystem::ParticleSystem(std::vector<Body> bodies, Settings settings, Part
   rebuild();
 }
 
-double ParticleSystem::shortest_contact_time() const {
+double ParticleSystem::shortest_contact_time(double impact_speed) const {
   // one body per class, and how many the class has (two bodies of one class can touch each other)
   std::vector<int> representative, members;
   for (std::size_t k = 0; k < specs_.size(); ++k) {
@@ -135,7 +135,7 @@ double ParticleSystem::shortest_contact_time() const {
     for (std::size_t b = 0; b < representative.size(); ++b) {
       if (a == b && members[a] < 2) continue;
       const PairLaw pair = make_pair_law(specs_[representative[a]], specs_[representative[b]], settings_);
-      if (pair.can_touch) shortest = std::min(shortest, contact_time(pair, settings_.model));
+      if (pair.can_touch) shortest = std::min(shortest, contact_time(pair, settings_.model, impact_speed));
     }
   return shortest;
 }

@@ -181,10 +181,10 @@ void System::integrate() {
   time_ = static_cast<double>(steps_) * dt;  // counted, not accumulated: no drift in t
 }
 
-double System::shortest_contact_time() const {
+double System::shortest_contact_time(double impact_speed) const {
   double shortest = kInfinity;
   for (const PairLaw& pair : pair_laws_)
-    if (pair.can_touch) shortest = std::min(shortest, contact_time(pair, settings_.model));
+    if (pair.can_touch) shortest = std::min(shortest, contact_time(pair, settings_.model, impact_speed));
   return shortest;
 }
 

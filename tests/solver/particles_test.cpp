@@ -141,7 +141,8 @@ TEST(ParticleSystem, ShortestContactTimeIsSystems) {
   for (NormalModel model : {NormalModel::hooke, NormalModel::hertz}) {
     Settings s = hertz_settings();
     s.model = model;
-    EXPECT_EQ(ParticleSystem(bodies, s).shortest_contact_time(), System(bodies, s).shortest_contact_time());
+    for (double speed : {0.0, 20.0})
+      EXPECT_EQ(ParticleSystem(bodies, s).shortest_contact_time(speed), System(bodies, s).shortest_contact_time(speed));
   }
 }
 

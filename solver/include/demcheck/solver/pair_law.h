@@ -73,8 +73,9 @@ PairCoefficients mix(const Material& a, const Material& b, double radius_eff);
 // beyond contact (contacts are found where bodies overlap).
 PairLaw make_pair_law(const Body& i, const Body& j, const Settings& settings);
 
-// The contact duration of a pair that can touch (physics.md sec. 6.3): Hooke t_c = pi sqrt(M/(k_n(1 - xi^2))),
-// Hertz and Flores the elastic Hertz time 2.8682657 (M^2/(R E*^2 v_c))^(1/5) at v_c.
-double contact_time(const PairLaw& pair, NormalModel model);
+// The shortest contact duration of a pair that can touch, for the time-step check (physics.md sec. 6.3):
+// Hooke the undamped t_c = pi sqrt(M/k_n); Hertz and Flores the elastic Hertz time
+// 2.8682657 (M^2/(R E*^2 v))^(1/5) at v = max(impact_speed, v_c).
+double contact_time(const PairLaw& pair, NormalModel model, double impact_speed);
 
 }  // namespace demcheck::solver

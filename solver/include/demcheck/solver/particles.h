@@ -82,7 +82,7 @@ class ParticleSystem {
   long rebuilds() const { return rebuilds_; }
   // The shortest contact duration of any two bodies that can touch (System's, per pair of body
   // classes: no n x n table).
-  double shortest_contact_time() const;
+  double shortest_contact_time(double impact_speed) const;
   std::size_t candidates() const { return slots_.size(); }
   int lanes() const { return lanes_; }
   double skin() const { return skin_; }

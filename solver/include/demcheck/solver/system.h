@@ -75,9 +75,9 @@ class System {
   // Sum over free bodies of 1/2 m v^2 + 1/2 w . (I w), I the principal inertia (body frame for a box).
   double kinetic_energy() const;
 
-  // The shortest contact duration of any body pair (physics.md sec. 6.3): Hooke t_c = pi sqrt(M/(k_n(1 - xi^2))),
-  // Hertz and Flores the elastic Hertz time 2.8682657 (M^2/(R E*^2 v_c))^(1/5) at v_c.
-  double shortest_contact_time() const;
+  // The shortest contact duration of any body pair (physics.md sec. 6.3, contact_time of pair_law.h),
+  // at `impact_speed`, the fastest approach the caller expects (v_c is the floor).
+  double shortest_contact_time(double impact_speed) const;
 
  private:
   std::size_t pair_index(int i, int j) const { return static_cast<std::size_t>(i) * bodies_.size() + j; }
