@@ -84,8 +84,10 @@ TEST(Predict, NormalImpactMixesRestitutionByMinimum) {
   c.materials["soft"] = paper_material(0.5, 0.3);
   c.bodies[1].material = "soft";
   const auto p = predict(c);
-  ASSERT_EQ(p.size(), 1u);  // no Hertz closed forms for hooke
+  ASSERT_EQ(p.size(), 3u);  // e', and the damped linear contact's duration and largest overlap
   EXPECT_EQ(p.at("e_out").value, 0.5);  // min(0.7, 0.5)
+  EXPECT_NE(p.at("contact_time").note.find("physics.md eq. (58)"), std::string::npos);
+  EXPECT_NE(p.at("max_overlap").note.find("physics.md eq. (71b)"), std::string::npos);
   EXPECT_NE(p.at("e_out").note.find("physics.md eq. (68)"), std::string::npos);
 }
 

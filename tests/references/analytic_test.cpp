@@ -94,6 +94,19 @@ TEST(HertzImpact, MaxOverlapAndContactTime) {
   expect_rel(hertz_contact_time(0.5, 0.25, same_material_young, 2.0), 0.016666865613, hand_rel);
 }
 
+TEST(HookeImpact, MaxOverlapAndContactTime) {
+  // M = 0.5 kg, k_n = 2000 N/m, v = 2 m/s: w_n = sqrt(4000) = 63.245553 rad/s.
+  // Undamped: d_max = v / w_n = 0.031622777 m (physics.md eq. (71b) at xi = 0).
+  expect_rel(hooke_max_overlap(0.5, 2000.0, 0.0, 2.0), 0.0316227766017, 1e-12);
+  // xi = 0.5: g_n = 0.5 sqrt(4 * 0.5 * 2000) = 31.622777; d_max = (v / w_n) exp(-0.5 / 0.8660254
+  //   * atan(0.8660254 / 0.5)) = 0.031622777 * exp(-0.57735 * 1.0471976) = 0.031622777 * 0.5462950
+  //   = 0.017275302 m; t_c = pi / (w_n 0.8660254) = 0.057357372 s (eq. (58)).
+  expect_rel(hooke_max_overlap(0.5, 2000.0, 31.622776601684, 2.0), 0.017275302000, 1e-9);
+  expect_rel(hooke_contact_time(0.5, 2000.0, 31.622776601684), 0.057357372095, 1e-9);
+  // Critical damping: the overlap never returns, no maximum in this form.
+  EXPECT_TRUE(std::isnan(hooke_max_overlap(0.5, 2000.0, 63.245553203368, 2.0)));
+}
+
 TEST(FloresImpact, RestitutionOfTheLaw) {
   // Small damping, by hand (physics.md eq. (71a)): e' = sqrt(1 - 4c/3) + O(c^2), c = 8/5 (1-e)/e.
   // e = 0.9999: c = 1.6e-4 / 0.9999 = 1.600160e-4; 1 - 4c/3 = 0.999786645; sqrt = 0.99989332.

@@ -1,6 +1,9 @@
 #include <cmath>
 
+#include <algorithm>
+
 #include "demcheck/analytic/case_values.h"
+#include "demcheck/parameterisation/parameterisation.h"
 #include "normal_impact.h"
 
 namespace demcheck::kinds::normal_impact {
@@ -8,8 +11,8 @@ namespace demcheck::kinds::normal_impact {
 using namespace analytic;
 
 // docs/physics.md sec. 7.3: Hooke and Hertz return the input e; Flores the e' of its own law
-// (eq. (71a)); the elastic Hertz contact (e = 1) also has its duration and largest overlap in closed
-// form.
+// (eq. (71a)). The Hooke contact at any e (the damped linear oscillator), and the elastic Hertz contact
+// (e = 1), also have their duration and largest overlap in closed form.
 Expectations predict(const Case& c) {
   const BodySpec& i = moving_body(c);
   const BodySpec& j = partner_of(c, i);
@@ -27,8 +30,22 @@ Expectations predict(const Case& c) {
     return out;
   }
   out["e_out"] = {p.restitution, "e' = e (physics.md eq. (68), sec. 7.3)"};
-  if (c.model != NormalModel::hertz || p.restitution != 1.0) return out;
   if (impact_speed <= 0.0) return out;
+  if (c.model == NormalModel::hooke) {
+    // The damped linear contact (eqs. (58), (71b)), when it ends within the run: the bodies touch after
+    // gap / v and part t_c later (the observables need a frame after that).
+    const double k_n = parameterisation::normal_stiffness(c.model, stiffness_of(c, p));
+    const double g_n = parameterisation::hooke_damping(p.effective_mass, k_n, p.restitution);
+    const double gap = j.shape == Shape::plate ? (i.position - j.position).dot(j.normal.normalized()) - i.radius
+                                               : (j.position - i.position).norm() - i.radius - j.radius;
+    const double t_c = hooke_contact_time(p.effective_mass, k_n, g_n);
+    if (!(std::max(gap, 0.0) / impact_speed + t_c + c.record_every * c.dt < c.duration)) return out;
+    out["contact_time"] = {t_c, "Hooke t_c = pi sqrt(M / (k_n (1 - xi^2))) (physics.md eq. (58))"};
+    out["max_overlap"] = {hooke_max_overlap(p.effective_mass, k_n, g_n, impact_speed),
+                          "Hooke (v / w_n) exp(-xi / sqrt(1 - xi^2) atan(sqrt(1 - xi^2) / xi)) (physics.md eq. (71b))"};
+    return out;
+  }
+  if (c.model != NormalModel::hertz || p.restitution != 1.0) return out;
   out["contact_time"] = {
       hertz_contact_time(p.effective_mass, p.effective_radius, p.effective_young, impact_speed),
       "Hertz contact time 2.8682657 (M^2/(R E*^2 v))^(1/5) (physics.md eq. (71)), k_n of physics.md eq. (17)"};

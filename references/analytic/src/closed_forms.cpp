@@ -188,4 +188,14 @@ double hooke_contact_time(double effective_mass, double normal_stiffness, double
   return pi * std::sqrt(effective_mass / (normal_stiffness * undamped_fraction));
 }
 
+// physics.md eq. (71b): d(t) = (v / w_d) exp(-xi w_n t) sin(w_d t) peaks where tan(w_d t) = w_d / (xi w_n),
+// and there sin(w_d t) = sqrt(1 - xi^2).
+double hooke_max_overlap(double effective_mass, double normal_stiffness, double normal_damping, double impact_speed) {
+  const double xi = hooke_damping_ratio(normal_damping, effective_mass, normal_stiffness);
+  if (xi >= 1.0) return nan;
+  const double w_n = std::sqrt(normal_stiffness / effective_mass);
+  const double root = std::sqrt(1.0 - xi * xi);
+  return impact_speed / w_n * std::exp(-xi / root * std::atan2(root, xi));
+}
+
 }  // namespace demcheck::analytic

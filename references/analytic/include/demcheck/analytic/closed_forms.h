@@ -117,5 +117,8 @@ double settled_net_force(double mass, double gravity);
 double hooke_damping_ratio(double normal_damping, double effective_mass, double normal_stiffness);
 // t_c = pi sqrt(M / (k_n (1 - xi^2))); infinite at critical damping (xi = 1).
 double hooke_contact_time(double effective_mass, double normal_stiffness, double normal_damping);
+// physics.md eq. (71b): the largest overlap of a Hooke impact at speed v, d_max = (v / w_n)
+// exp(-xi / sqrt(1 - xi^2) atan(sqrt(1 - xi^2) / xi)), w_n = sqrt(k_n / M); NaN at xi >= 1.
+double hooke_max_overlap(double effective_mass, double normal_stiffness, double normal_damping, double impact_speed);
 
 }  // namespace demcheck::analytic
