@@ -191,8 +191,9 @@ TEST(Predict, CohesionHoldsSeparatesKnifeEdge) {
   const BodySpec lower = sphere("lower", Vec3(0, 0, 0.0));
   Case c = make_case(TestKind{"cohesion"}, NormalModel::hertz, m, {upper, lower}, Vec3(0, 0, -8.0));
   auto p = predict(c);
-  ASSERT_EQ(p.size(), 3u);
+  ASSERT_EQ(p.size(), 4u);
   EXPECT_EQ(p.at("held").value, 1.0);
+  EXPECT_DOUBLE_EQ(p.at("bond_number").value, 1.25);  // Bo = 10 / (1 * 8)
   EXPECT_DOUBLE_EQ(p.at("settled_elastic_force").value, 2.0);  // 10 - 8
   EXPECT_DOUBLE_EQ(p.at("settled_net_force").value, -8.0);
   c.gravity = Vec3(0, 0, -10.0);

@@ -11,7 +11,9 @@ using obs::kNaN;
 
 // docs/physics.md sec. 7.2: held = the two bodies still overlap at the end; the settled forces are
 // the last frame's normal force on j along n, elastic part (without cohesion) and net (with it);
-// min_overlap is the smallest overlap after gravity is switched on (0 reached = the contact let go).
+// min_overlap is the smallest overlap after gravity is switched on (0 reached = the contact let go);
+// bond_number is the last frame's cohesive force over the hanging body's weight, Bo = F_c / (m g)
+// (physics.md eq. (45)).
 void observe(const Case& c, const Trajectory& t, Observables& o) {
   const int hanging = obs::moving_body(c);
   const int other = hanging == 0 ? 1 : 0;
@@ -30,6 +32,8 @@ void observe(const Case& c, const Trajectory& t, Observables& o) {
   if (last != nullptr) {
     o.values["settled_net_force"] = last->normal_force.dot(last->normal);
     o.values["settled_elastic_force"] = (last->normal_force - last->cohesion_force).dot(last->normal);
+    const double weight = c.bodies[static_cast<std::size_t>(hanging)].mass * c.gravity.norm();
+    if (weight > 0.0) o.values["bond_number"] = last->cohesion_force.norm() / weight;
   } else {
     o.values["settled_net_force"] = kNaN;
     o.values["settled_elastic_force"] = kNaN;

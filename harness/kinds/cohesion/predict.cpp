@@ -22,6 +22,7 @@ Expectations predict(const Case& c) {
       break;
   }
   return {{"held", {1.0, "holds: F_c > m g (physics.md sec. 7.2)"}},
+          {"bond_number", {p.cohesion_force / (hanging.mass * g), "Bo = F_c / (m g) of the pair's law (physics.md eq. (45))"}},
           {"settled_elastic_force",
            {settled_elastic_force(p.cohesion_force, hanging.mass, g), "F_c - m g (physics.md sec. 7.2)"}},
           {"settled_net_force",
