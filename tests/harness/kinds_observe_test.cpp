@@ -13,17 +13,13 @@
 #include "harness/run/solver_runner.h"
 #include "harness/scenario/scenario.h"
 #include "support/paths.h"
+#include "support/files.h"
 #include "support/scenarios.h"
 
 namespace demcheck {
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::read_text;
 
 // A sphere dropped on a plate at 1 m/s from 5 mm above it, Hertz, e = 0.5; the plate's position is
 // `plate_position` (any point of its plane z = 0).

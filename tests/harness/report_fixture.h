@@ -15,6 +15,7 @@
 
 #include "harness/report/report_data.h"
 #include "harness/report/results_io.h"
+#include "support/files.h"
 #include "support/paths.h"
 
 namespace demcheck::test {
@@ -23,13 +24,6 @@ inline const std::filesystem::path kFixture = std::filesystem::path(test_data_di
 inline constexpr const char* kSystemPython = "/usr/bin/python3";
 inline const std::vector<std::string> kFixtureTests = {"stack",   "cohesion", "normal_impact", "oblique_impact",
                                                        "sliding", "rolling",  "spinning"};
-
-inline std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 inline std::size_t count(const std::string& text, const std::string& needle) {
   std::size_t n = 0;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "harness/report/results_io.h"
+#include "support/files.h"
 #include "support/rows.h"
 
 namespace demcheck {
@@ -22,12 +23,7 @@ std::string temp_path(const std::string& name) {
   return (std::filesystem::path(testing::TempDir()) / ("demcheck_results_io_" + name)).string();
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::read_text;
 
 TEST(Grade, AbsolutePassAndFail) {
   // |2.5490 - 2.5484| = 6e-4 <= 1e-3: pass; abs_err signed value - expected.

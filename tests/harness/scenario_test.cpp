@@ -13,6 +13,7 @@
 #include <string>
 
 #include "support/paths.h"
+#include "support/files.h"
 #include "support/scenarios.h"
 
 namespace demcheck {
@@ -43,12 +44,7 @@ std::string error_of(const std::string& text) {
   return "no error";
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream file(path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
+using test::read_text;
 
 double tan_deg(double deg) { return std::tan(deg * std::numbers::pi / 180.0); }
 

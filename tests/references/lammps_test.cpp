@@ -15,6 +15,7 @@
 #include "demcheck/lammps/lammps.h"
 #include "support/cases.h"
 #include "support/paths.h"
+#include "support/files.h"
 #include "support/scratch.h"
 
 namespace demcheck::lammps {
@@ -22,12 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::read_text;
 
 void write_text(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
