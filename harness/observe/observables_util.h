@@ -27,6 +27,14 @@ inline int plate_body(const Case& c) {
   return -1;
 }
 
+// The body `moving` meets: the first other sphere, else the plate (-1 if neither), as the closed
+// forms choose it (references/analytic/case_values.h, partner_of).
+inline int partner_body(const Case& c, int moving) {
+  for (std::size_t k = 0; k < c.bodies.size(); ++k)
+    if (static_cast<int>(k) != moving && c.bodies[k].shape == Shape::sphere) return static_cast<int>(k);
+  return plate_body(c);
+}
+
 inline bool joins(const ContactSample& s, int a, int b) {
   return (s.body_i == a && s.body_j == b) || (s.body_i == b && s.body_j == a);
 }

@@ -7,18 +7,6 @@ namespace demcheck::kinds::normal_impact {
 
 using obs::kNaN;
 
-namespace {
-
-// The body that moves (the first free one) and the body it hits (the first other sphere, else the
-// plate), as the closed forms choose them.
-int partner_of(const Case& c, int moving) {
-  for (std::size_t k = 0; k < c.bodies.size(); ++k)
-    if (static_cast<int>(k) != moving && c.bodies[k].shape == Shape::sphere) return static_cast<int>(k);
-  return obs::plate_body(c);
-}
-
-}  // namespace
-
 // docs/physics.md sec. 7.3: e' = -(v_j' - v_i') . n0 / ((v_j - v_i) . n0), n0 the initial line of
 // centres (against a plate, its normal), the "after" state being the last frame: free flight once the
 // bodies have separated (the run lasts past the contact). If they still overlap at the end, e' is the
@@ -29,7 +17,7 @@ int partner_of(const Case& c, int moving) {
 // its plane may be its position).
 void observe(const Case& c, const Trajectory& t, Observables& o) {
   const int i = obs::moving_body(c);
-  const int j = partner_of(c, i);
+  const int j = obs::partner_body(c, i);
   if (j < 0) return;
   const bool plate = c.bodies[j].shape == Shape::plate;
   const Frame& first = t.frames.front();

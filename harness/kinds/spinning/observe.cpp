@@ -5,25 +5,13 @@
 
 namespace demcheck::kinds::spinning {
 
-namespace {
-
-// The body the spinning sphere rests on: the plate, else the first other body.
-int partner_body(const Case& c, int body) {
-  const int plate = obs::plate_body(c);
-  if (plate >= 0) return plate;
-  for (std::size_t k = 0; k < c.bodies.size(); ++k)
-    if (static_cast<int>(k) != body) return static_cast<int>(k);
-  return body;
-}
-
-}  // namespace
-
 // docs/physics.md sec. 7.7: the spin stops when |w . m| first falls below observe.stop_spin; torque
 // statistics of |M_t| between observe.window_start and the stop; the static overlap averaged over
 // that window. m is the plate's normal, or the line of centres from the sphere below at the start.
 void observe(const Case& c, const Trajectory& t, Observables& o) {
   const int body = obs::moving_body(c);
-  const int plate = partner_body(c, body);
+  const int plate = obs::partner_body(c, body);
+  if (plate < 0) return;
   const Vec3 up = c.bodies[plate].shape == Shape::plate
                       ? Vec3(c.bodies[plate].normal.normalized())
                       : Vec3((t.frames.front().bodies[body].position - t.frames.front().bodies[plate].position).normalized());
