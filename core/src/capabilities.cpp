@@ -11,15 +11,20 @@ std::vector<std::string> case_features(const Case& c) {
   f.push_back(std::string("tangential:") + to_string(c.tangential));
   f.push_back(std::string("coulomb_reset:") + to_string(c.coulomb_reset));
   if (c.no_tension) f.push_back("no_tension");
+  if (c.model == NormalModel::flores) f.push_back(std::string("flores_impact_speed:") + to_string(c.flores_impact_speed));
   int plates = 0;
   for (const BodySpec& b : c.bodies) {
     f.push_back(std::string("shape:") + to_string(b.shape));
     f.push_back(std::string("motion:") + to_string(b.motion));
+    if (b.lock_rotation) f.push_back("lock_rotation");
     if (b.shape == Shape::plate) ++plates;
   }
   if (plates > 1) f.push_back("plates:many");
   for (const auto& [name, m] : c.materials) {
-    if (m.cohesion.model != CohesionModel::none) f.push_back(std::string("cohesion:") + to_string(m.cohesion.model));
+    if (m.cohesion.model != CohesionModel::none) {
+      f.push_back(std::string("cohesion:") + to_string(m.cohesion.model));
+      f.push_back(std::string("coulomb_load:") + to_string(c.coulomb_load));
+    }
     if (m.rolling_friction > 0.0) f.push_back("rolling_friction");
     if (m.spinning_friction > 0.0) f.push_back("spinning_friction");
   }

@@ -15,7 +15,7 @@ namespace {
 bool many_body_can_run(const Case& c) {
   if (c.container) return false;  // the matrix's solver column already runs a bed in a container many-body
   for (const BodySpec& b : c.bodies)
-    if (b.shape == Shape::box) return false;
+    if (b.shape == Shape::box || b.lock_rotation) return false;  // ParticleSystem turns every sphere
   return true;
 }
 

@@ -27,6 +27,7 @@ solver::Body to_solver_body(const BodySpec& spec, const Case& c) {
   b.velocity = spec.velocity;
   b.angular_velocity = spec.angular_velocity;
   b.plate_normal = spec.normal;
+  b.lock_rotation = spec.lock_rotation;
   return b;
 }
 
@@ -36,6 +37,9 @@ solver::Settings to_solver_settings(const Case& c) {
   s.tangential = c.tangential;
   s.coulomb_reset = c.coulomb_reset;
   s.no_tension = c.no_tension;
+  s.coulomb_load = c.coulomb_load;
+  s.flores_impact_speed = c.flores_impact_speed;
+  s.flores_rest_speed = c.flores_rest_speed;
   s.characteristic_velocity = c.characteristic_velocity;
   s.dt = c.dt;
   s.gravity = c.gravity;

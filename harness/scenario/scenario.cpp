@@ -6,10 +6,12 @@
 #include <array>
 #include <cerrno>
 #include <cstring>
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
 #include "harness/kinds/kinds.h"
+#include "demcheck/parameterisation/parameterisation.h"
 #include "harness/scenario/scenario_parts.h"
 
 namespace demcheck {
@@ -30,6 +32,27 @@ toml::table parse_toml(std::string_view text, const Reader& reader) {
   }
 }
 
+// rest_on (docs/scenarios.md): the sphere's centre moved to where it rests on its partner at the case's
+// model's static overlap under its weight and the pair's cohesion, F = m g + F_c (physics.md eq. (64a)):
+// along the plate's normal, its position in the plane kept; on a fixed sphere, straight above it
+// against gravity.
+void place_resting_bodies(Case& c) {
+  for (BodySpec& b : c.bodies) {
+    if (b.rest_on.empty()) continue;
+    const BodySpec& partner = *std::find_if(c.bodies.begin(), c.bodies.end(), [&](const BodySpec& p) { return p.name == b.rest_on; });
+    const parameterisation::Pair p = parameterisation::pair_of(c, b, partner);
+    const double load = b.mass * c.gravity.norm() + p.cohesion_force;
+    const double overlap = parameterisation::static_overlap(
+        c.model, load, {p.effective_young, p.effective_radius, p.effective_mass, c.characteristic_velocity});
+    if (partner.shape == Shape::plate) {
+      const Vec3 n = partner.normal.normalized();
+      b.position += (b.radius - overlap - (b.position - partner.position).dot(n)) * n;
+    } else {
+      b.position = partner.position - (b.radius + partner.radius - overlap) * c.gravity.normalized();
+    }
+  }
+}
+
 // Everything of one case but its model and label: [run], [gravity], [materials], [bodies], [cloud],
 // [stop], [observe]; and what its kind declares of its cases.
 Case read_case(const Section& root, const TestSection& test, std::vector<NormalModel>& models) {
@@ -42,6 +65,14 @@ Case read_case(const Section& root, const TestSection& test, std::vector<NormalM
   read_gravity(root, c);
   c.materials = read_materials(root);
   c.bodies = read_bodies(root, c.materials);
+  for (const BodySpec& b : c.bodies) {
+    if (b.rest_on.empty()) continue;
+    const BodySpec& partner = *std::find_if(c.bodies.begin(), c.bodies.end(), [&](const BodySpec& p) { return p.name == b.rest_on; });
+    const bool pressed = partner.shape == Shape::plate ? c.gravity.dot(partner.normal) < 0.0 : !c.gravity.isZero(0.0);
+    if (!pressed || c.gravity_start > 0.0)
+      root.section("bodies").section(b.name).fail(
+          "rest_on", "expected gravity from the start that presses the body onto its partner (its weight sets the static overlap)");
+  }
   read_cloud(root, c);
   read_stop(root, c);
   read_observe(root, c);
@@ -97,6 +128,7 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source_na
     for (const Case& base : per_value) {
       scenario.cases.push_back(base);
       scenario.cases.back().model = model;
+      place_resting_bodies(scenario.cases.back());
     }
   }
   return scenario;

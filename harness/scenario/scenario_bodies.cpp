@@ -21,11 +21,11 @@ constexpr double kPerpendicularTolerance = 1e-9;
 constexpr std::array<std::string_view, 7> kMaterialKeys{
     "young", "poisson", "restitution", "friction", "rolling_friction", "spinning_friction", "cohesion"};
 
-constexpr std::array<std::string_view, 12> kBodyKeys{
+constexpr std::array<std::string_view, 14> kBodyKeys{
     "shape",    "material", "radius",   "mass",             "half_extents", "corner_radius",
-    "position", "normal",   "velocity", "angular_velocity", "motion",       "impact"};
-constexpr std::array<std::string_view, 5> kShapeKeys{"radius", "mass", "half_extents", "corner_radius",
-                                                     "normal"};
+    "position", "normal",   "velocity", "angular_velocity", "motion",       "impact", "lock_rotation", "rest_on"};
+constexpr std::array<std::string_view, 7> kShapeKeys{"radius", "mass", "half_extents", "corner_radius",
+                                                     "normal", "lock_rotation", "rest_on"};
 constexpr std::array<std::string_view, 4> kImpactKeys{"normal_speed", "angle_deg", "normal", "tangent"};
 
 // The keys of a cohesion law's parameters (solver/cohesion_models.h), in the registry's order.
@@ -57,8 +57,8 @@ Bound bound_of(solver::Domain domain) {
 
 std::vector<std::string_view> shape_keys_of(Shape shape) {
   switch (shape) {
-    case Shape::sphere: return {"radius", "mass"};
-    case Shape::box: return {"half_extents", "corner_radius", "mass"};
+    case Shape::sphere: return {"radius", "mass", "lock_rotation", "rest_on"};
+    case Shape::box: return {"half_extents", "corner_radius", "mass", "lock_rotation"};
     case Shape::plate: return {"normal"};
   }
   return {};
@@ -179,7 +179,12 @@ BodySpec read_body(const std::string& name, const Section& s,
       break;
   }
   b.position = s.vec3("position");
+  // A body whose rotation is locked keeps its angular velocity: it translates only.
+  b.lock_rotation = s.boolean_or("lock_rotation", false);
   read_motion(s, b);
+  if (b.lock_rotation && !b.angular_velocity.isZero(0.0))
+    s.fail("angular_velocity", fmt::format("expected zero for a body with lock_rotation = true (it never turns), got {}",
+                                           format_vector(b.angular_velocity)));
   return b;
 }
 
@@ -213,6 +218,18 @@ std::vector<BodySpec> read_bodies(const Section& root, const std::map<std::strin
   }
   std::vector<BodySpec> out;
   for (const auto& [name, s] : all.subsections()) out.push_back(read_body(name, s, materials));
+  // rest_on names another body: a plate, or a sphere that never moves.
+  for (const auto& [name, s] : all.subsections()) {
+    if (!s.has("rest_on")) continue;
+    BodySpec& body = *std::find_if(out.begin(), out.end(), [&](const BodySpec& b) { return b.name == name; });
+    body.rest_on = s.string("rest_on");
+    const auto partner = std::find_if(out.begin(), out.end(), [&](const BodySpec& b) { return b.name == body.rest_on; });
+    if (partner == out.end() || partner->name == name ||
+        !(partner->shape == Shape::plate || (partner->shape == Shape::sphere && partner->motion == Motion::fixed)))
+      s.fail("rest_on", fmt::format("expected the name of a plate or of a fixed sphere other than '{}', got \"{}\"",
+                                    name, body.rest_on));
+    if (body.motion != Motion::free) s.fail("rest_on", "expected a free body: a body that never moves rests nowhere");
+  }
   return out;
 }
 

@@ -14,9 +14,10 @@ namespace demcheck::scenario_detail {
 namespace {
 
 constexpr std::array<std::string_view, 4> kTestKeys{"name", "kind", "description", "case"};
-constexpr std::array<std::string_view, 9> kRunKeys{
-    "models",   "tangential", "coulomb_reset", "no_tension",  "characteristic_velocity",
-    "dt",       "duration",   "settle_time",   "record_every"};
+constexpr std::array<std::string_view, 12> kRunKeys{
+    "models",       "tangential",          "coulomb_reset",     "no_tension", "characteristic_velocity",
+    "coulomb_load", "flores_impact_speed", "flores_rest_speed", "dt",         "duration",
+    "settle_time",  "record_every"};
 constexpr std::array<std::string_view, 3> kGravityKeys{"magnitude", "direction", "start_time"};
 constexpr std::array<std::string_view, 5> kObserveKeys{
     "stop_speed", "stop_spin", "window_start", "roll_tolerance", "saturation_tolerance"};
@@ -92,6 +93,10 @@ std::vector<NormalModel> read_run(const Section& root, Case& c) {
   c.no_tension = run.boolean_or("no_tension", defaults.no_tension);
   c.characteristic_velocity =
       run.number_or("characteristic_velocity", kPositive, defaults.characteristic_velocity);
+  c.coulomb_load = run.keyword_or("coulomb_load", kCoulombLoadNames, defaults.coulomb_load);
+  c.flores_impact_speed = run.keyword_or("flores_impact_speed", kFloresImpactSpeedNames, defaults.flores_impact_speed);
+  // physics.md eq. (22): a contact slower than 1% of the velocity scale the file states begins at rest.
+  c.flores_rest_speed = run.number_or("flores_rest_speed", kPositive, 0.01 * c.characteristic_velocity);
   c.dt = run.number("dt", kPositive);
   c.duration = run.number("duration", kPositive);
   if (c.dt > c.duration) {

@@ -78,6 +78,8 @@ ParticleSystem::ParticleSystem(std::vector<Body> bodies, Settings settings, Part
     Body& b = specs_[k];
     if (b.shape == Shape::box)
       throw std::invalid_argument("solver: the many-body path has spheres and plates only, not box '" + b.name + "'");
+    if (b.lock_rotation)
+      throw std::invalid_argument("solver: the many-body path turns every sphere; '" + b.name + "' has its rotation locked");
     if (b.shape == Shape::plate) b.plate_normal.normalize();
     position_[k] = b.position;
     velocity_[k] = b.velocity;

@@ -55,7 +55,7 @@ double System::kinetic_energy() const {
 
 double System::inverse_inertia_scalar(int body) const {
   const Body& b = bodies_[body];
-  if (!moves_freely(b)) return 0.0;
+  if (!moves_freely(b) || b.lock_rotation) return 0.0;
   return 1.0 / principal_inertia(b).minCoeff();
 }
 
@@ -160,7 +160,9 @@ void System::integrate() {
     if (b.shape == Shape::plate || b.motion == Motion::fixed) continue;
     if (b.motion == Motion::free) {
       b.velocity += dt * loads_[k].force / b.mass;
-      if (b.shape == Shape::sphere) {
+      if (b.lock_rotation) {
+        // translates only: its angular velocity stays as given (zero, scenario_bodies.cpp)
+      } else if (b.shape == Shape::sphere) {
         b.angular_velocity += sphere_spin_increment(loads_[k].torque, principal_inertia(b).x(), dt);
       } else {
         // Euler's equations in the world frame: I dw/dt = T - w x (I w).

@@ -57,9 +57,9 @@ TEST(Capabilities, AnUndeclaredFeatureIsNamedWithItsReason) {
   EXPECT_EQ(undeclared_features("x", declared, two_spheres()), "");
   Case cohesive = two_spheres();
   cohesive.materials["bead"].cohesion.model = CohesionModel::dmt;
-  EXPECT_EQ(undeclared_features("x", declared, cohesive), "x does not declare cohesion:dmt (not mapped by its adapter)");
+  EXPECT_EQ(undeclared_features("x", declared, cohesive), "x does not declare cohesion:dmt, coulomb_load:repulsive (not mapped by its adapter)");
   declared.reasons["cohesion:dmt"] = "x has no DMT law";
-  EXPECT_EQ(undeclared_features("x", declared, cohesive), "x does not declare cohesion:dmt: x has no DMT law");
+  EXPECT_EQ(undeclared_features("x", declared, cohesive), "x does not declare cohesion:dmt, coulomb_load:repulsive: x has no DMT law");
 }
 
 TEST(CodeRegistry, EveryLiveCodeDeclaresWhatItExpresses) {

@@ -45,6 +45,48 @@ TEST(NormalImpactObservables, PlateAnywhereInItsPlane) {
   EXPECT_EQ(elsewhere.values.at("contact_time"), at_origin.values.at("contact_time"));
   EXPECT_EQ(elsewhere.values.at("max_overlap"), at_origin.values.at("max_overlap"));
   EXPECT_EQ(elsewhere.values.at("e_out"), at_origin.values.at("e_out"));
+  EXPECT_GT(at_origin.values.at("peak_normal_force"), 10.0);
+  EXPECT_EQ(elsewhere.values.at("peak_normal_force"), at_origin.values.at("peak_normal_force"));
+}
+
+// physics.md eq. (69a): an elastic Hertz impact on a plate peaks at 5/4 M v^2 / delta_max. At 1 m/s,
+// M = 1 kg, E* = 0.5 MPa / (2 (1 - 0.09)), R = 0.5 m: delta_max = (15 / (16 E* sqrt(0.5)))^(2/5).
+TEST(NormalImpactObservables, PeakNormalForceOfAnElasticHertzImpact) {
+  const Scenario s = parse_scenario(test::ScenarioText(test::kSphereOnPlate)
+                                        .set("run.models", "[\"hertz\"]")
+                                        .set("run.duration", "0.05")
+                                        .set("materials.bead.restitution", "1.0")
+                                        .set("bodies.ball.position", "[0, 0, 0.505]")
+                                        .str(),
+                                    "peak.toml");
+  const RunOutput run = run_solver(s.cases.at(0));
+  ASSERT_EQ(run.status, "ok") << run.log;
+  const double e_star = 0.5e6 / 1.82;
+  const double overlap = std::pow(15.0 / (16.0 * e_star * std::sqrt(0.5)), 0.4);
+  EXPECT_NEAR(extract_observables(s.cases.at(0), run.trajectory).values.at("peak_normal_force"), 1.25 / overlap,
+              1e-3 * 1.25 / overlap);
+}
+
+// physics.md eq. (22): Flores' v_o is the impact's own speed, so an impact slower than v_c returns the
+// e' of the law's own curve, eq. (71a): 0.4704448 at e = 0.5 (analytic_test pins it). With v_o floored
+// at v_c (Chrono's rule) the same impact at v_c / 4 is damped a quarter as much and returns more than e.
+TEST(NormalImpactObservables, FloresSlowImpactFollowsItsOwnCurve) {
+  for (const char* rule : {"approach", "floored_at_vc"}) {
+    const Scenario s = parse_scenario(test::ScenarioText(test::kSphereOnPlate)
+                                          .set("run.models", "[\"flores\"]")
+                                          .set("run.duration", "0.08")
+                                          .add("run.characteristic_velocity", "2.0")
+                                          .add("run.flores_impact_speed", std::string("\"") + rule + "\"")
+                                          .set("bodies.ball.position", "[0, 0, 0.5005]")
+                                          .set("bodies.ball.velocity", "[0, 0, -0.5]")
+                                          .str(),
+                                      "flores.toml");
+    const RunOutput run = run_solver(s.cases.at(0));
+    ASSERT_EQ(run.status, "ok") << run.log;
+    const double e_out = extract_observables(s.cases.at(0), run.trajectory).values.at("e_out");
+    if (std::string(rule) == "approach") EXPECT_NEAR(e_out, 0.4704448, 1e-5);
+    else EXPECT_GT(e_out, 0.5);
+  }
 }
 
 // physics.md eqs. (77a), (78a): a slow box stops at the stop speed, and the closed form says when.

@@ -70,7 +70,7 @@ TEST(Predict, NormalImpactHertzElastic) {
                            {sphere("a", Vec3(-0.6, 0, 0), Vec3(1, 0, 0)),
                             sphere("b", Vec3(0.6, 0, 0), Vec3(-1, 0, 0))});
   const auto p = predict(c);
-  ASSERT_EQ(p.size(), 3u);
+  ASSERT_EQ(p.size(), 4u);  // e_out, contact_time, max_overlap, peak_normal_force
   EXPECT_EQ(p.at("e_out").value, 1.0);
   // R = 0.25, M = 0.5, v = 2: the values of HertzImpact.MaxOverlapAndContactTime
   expect_rel(p.at("max_overlap").value, 0.011325387243, hand_rel);
@@ -84,7 +84,7 @@ TEST(Predict, NormalImpactMixesRestitutionByMinimum) {
   c.materials["soft"] = paper_material(0.5, 0.3);
   c.bodies[1].material = "soft";
   const auto p = predict(c);
-  ASSERT_EQ(p.size(), 3u);  // e', and the damped linear contact's duration and largest overlap
+  ASSERT_EQ(p.size(), 4u);  // e', and the damped linear contact's duration, largest overlap and peak force
   EXPECT_EQ(p.at("e_out").value, 0.5);  // min(0.7, 0.5)
   EXPECT_NE(p.at("contact_time").note.find("physics.md eq. (58)"), std::string::npos);
   EXPECT_NE(p.at("max_overlap").note.find("physics.md eq. (71b)"), std::string::npos);
@@ -98,7 +98,7 @@ TEST(Predict, ObliqueImpactAboveAndBelowThreshold) {
                                paper_material(1.0, 0.3),
                                {sphere("ball", Vec3(0, 0, 0.6), Vec3(tan70, 0, -1)), plate()});
   const auto p = predict(above);
-  ASSERT_EQ(p.size(), 2u);
+  ASSERT_EQ(p.size(), 4u);  // omega_out, e_t and their signed forms
   expect_rel(p.at("omega_out").value, 3.0, 1e-12);  // 5/2 * 0.3 * 2 * 1 / 0.5
   expect_rel(p.at("e_t").value, 0.78161785944, hand_rel);
   // phi = 30 deg < 64.54: no closed form for a compliant contact.
@@ -132,6 +132,27 @@ TEST(Predict, Sliding) {
   // (5 - 1e-3) / 4.905 = 1.0191641182 s
   expect_rel(p.at("distance").value, 2.5484198777, hand_rel);
   expect_rel(p.at("stop_time").value, 1.0191641182, hand_rel);
+}
+
+// physics.md eq. (77b): with 5 N of cohesion at each of the box's four corners, the elastic force the
+// repulsive-load rule (33) acts on is m g + 4 F_c = 29.81 N: (25 - 1e-6) / (2 0.5 29.81) = 0.83864472 m
+// and (5 - 1e-3) / (0.5 29.81) = 0.33539081 s. The net-load rule (33a) keeps (77), (78).
+TEST(Predict, SlidingWithCohesion) {
+  BodySpec box;
+  box.name = "box";
+  box.shape = Shape::box;
+  box.material = "paper";
+  box.mass = 1.0;
+  box.half_extents = Vec3(0.5, 0.5, 0.5);
+  box.velocity = Vec3(5, 0, 0);
+  Material m = paper_material(0.0, 0.5);
+  m.cohesion.model = CohesionModel::constant;
+  m.cohesion.constant_force = 5.0;
+  Case c = make_case(TestKind{"sliding"}, NormalModel::hooke, m, {plate(), box}, down);
+  expect_rel(predict(c).at("distance").value, 0.83864471653807, hand_rel);
+  expect_rel(predict(c).at("stop_time").value, 0.33539080845354, hand_rel);
+  c.coulomb_load = CoulombLoad::net;
+  expect_rel(predict(c).at("distance").value, 2.5484198777, hand_rel);
 }
 
 TEST(Predict, Rolling) {

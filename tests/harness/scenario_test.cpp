@@ -219,6 +219,9 @@ TEST(ScenarioMinimal, DefaultsApplied) {
   EXPECT_EQ(c.tangential, TangentialMode::multistep);
   EXPECT_EQ(c.coulomb_reset, CoulombReset::spring);
   EXPECT_FALSE(c.no_tension);
+  EXPECT_EQ(c.coulomb_load, CoulombLoad::repulsive);
+  EXPECT_EQ(c.flores_impact_speed, FloresImpactSpeed::approach);
+  EXPECT_EQ(c.flores_rest_speed, 0.01);  // 0.01 v_c
   EXPECT_EQ(c.characteristic_velocity, 1.0);
   EXPECT_EQ(c.settle_time, 0.0);
   EXPECT_EQ(c.record_every, 1);
@@ -237,7 +240,49 @@ TEST(ScenarioMinimal, DefaultsApplied) {
   ASSERT_EQ(c.bodies.size(), 2u);
   EXPECT_EQ(c.bodies[0].motion, Motion::free);
   EXPECT_EQ(c.bodies[0].angular_velocity, Vec3::Zero());
+  EXPECT_FALSE(c.bodies[0].lock_rotation);
   EXPECT_EQ(c.bodies[1].motion, Motion::fixed);
+}
+
+TEST(ScenarioMinimal, ContactRulesOfTheRun) {
+  const Case c = parse_scenario(edited("dt = 1e-5", "dt = 1e-5\ncharacteristic_velocity = 2.0\n"
+                                                    "coulomb_load = \"net\"\nflores_impact_speed = \"floored_at_vc\""),
+                                "x.toml")
+                     .cases.at(0);
+  EXPECT_EQ(c.coulomb_load, CoulombLoad::net);
+  EXPECT_EQ(c.flores_impact_speed, FloresImpactSpeed::floored_at_vc);
+  EXPECT_EQ(c.flores_rest_speed, 0.02);  // the default follows v_c
+  const Case d = parse_scenario(edited("dt = 1e-5", "dt = 1e-5\nflores_rest_speed = 1e-4"), "x.toml").cases.at(0);
+  EXPECT_EQ(d.flores_rest_speed, 1e-4);
+}
+
+TEST(ScenarioMinimal, RestOnAPlateAtEachModelsStaticOverlap) {
+  const std::string text = edited("position = [0, 0, 0.6]\nvelocity = [0, 0, -1]", "position = [0.3, 0, 0.6]\nrest_on = \"floor\"") +
+                           "[gravity]\nmagnitude = 9.81\n";
+  const Scenario s = parse_scenario(text, "x.toml");
+  // Hertz (physics.md eq. (64)): E* = 0.5 MPa / (2 (1 - 0.3^2)) = 274725.27 Pa, k_n = 4/3 E* sqrt(0.5 m),
+  // delta = (9.81 N / k_n)^(2/3) = 1.12779743e-3 m: the centre at 0.5 m - delta above the plate.
+  ASSERT_EQ(s.cases.at(1).model, NormalModel::hertz);
+  EXPECT_NEAR(s.cases[1].bodies[0].position.z(), 0.49887220256764, 1e-12);
+  EXPECT_EQ(s.cases[1].bodies[0].position.x(), 0.3);  // its place in the plate's plane kept
+  // Hooke's k_n (eq. (14)) differs, and so does its start.
+  EXPECT_GT(std::abs(s.cases[0].bodies[0].position.z() - s.cases[1].bodies[0].position.z()), 1e-5);
+  EXPECT_EQ(error_of(edited("position = [0, 0, 0.6]\nvelocity = [0, 0, -1]", "position = [0, 0, 0.6]\nrest_on = \"ball\"")),
+            "bad.toml:20: bodies.ball.rest_on: expected the name of a plate or of a fixed sphere other than 'ball', got \"ball\"");
+  EXPECT_EQ(error_of(edited("position = [0, 0, 0.6]\nvelocity = [0, 0, -1]", "position = [0, 0, 0.6]\nrest_on = \"floor\"")),
+            "bad.toml:20: bodies.ball.rest_on: expected gravity from the start that presses the body onto its partner "
+            "(its weight sets the static overlap)");
+}
+
+TEST(ScenarioMinimal, LockedRotation) {
+  const Scenario s = parse_scenario(edited("velocity = [0, 0, -1]", "velocity = [0, 0, -1]\nlock_rotation = true"), "x.toml");
+  EXPECT_TRUE(s.cases.at(0).bodies.at(0).lock_rotation);
+  EXPECT_EQ(error_of(edited("velocity = [0, 0, -1]",
+                            "velocity = [0, 0, -1]\nlock_rotation = true\nangular_velocity = [0, 1, 0]")),
+            "bad.toml:22: bodies.ball.angular_velocity: expected zero for a body with lock_rotation = true (it never "
+            "turns), got [0, 1, 0]");
+  EXPECT_EQ(error_of(edited("normal = [0, 0, 1]", "normal = [0, 0, 1]\nlock_rotation = true")),
+            "bad.toml:27: bodies.floor.lock_rotation: not used by a plate (it takes normal); remove it");
 }
 
 TEST(ScenarioMinimal, CaseLabelKindAndGravityDefaults) {
@@ -261,7 +306,7 @@ TEST(ScenarioMinimal, BoxDefaultsAndSphereKeysRefused) {
   EXPECT_EQ(b.mass, 1.0);
   EXPECT_EQ(error_of(edited("half_extents = [1, 2, 3]", "half_extents = [1, 2, 3]\nradius = 1", box)),
             "bad.toml:18: bodies.ball.radius: not used by a box (it takes half_extents, corner_radius, "
-            "mass); remove it");
+            "mass, lock_rotation); remove it");
 }
 
 TEST(ScenarioMinimal, IntegerAcceptedAsNumber) {
@@ -409,7 +454,7 @@ TEST(ScenarioErrors, UnknownKey) {
   expect_errors({
       {edited("radius = 0.5", "radus = 0.5"),
        "bad.toml:17: bodies.ball.radus: unknown key; expected one of shape, material, radius, mass, "
-       "half_extents, corner_radius, position, normal, velocity, angular_velocity, motion, impact; did "
+       "half_extents, corner_radius, position, normal, velocity, angular_velocity, motion, impact, lock_rotation, rest_on; did "
        "you mean radius?"},
       {with_appended("[gravityy]\nmagnitude = 1\n"),
        "bad.toml:27: gravityy: unknown key; expected one of test, run, gravity, materials, bodies, "
@@ -417,7 +462,8 @@ TEST(ScenarioErrors, UnknownKey) {
        "gravity?"},
       {edited("dt = 1e-5", "dt = 1e-5\nbanana = 1"),
        "bad.toml:7: run.banana: unknown key; expected one of models, tangential, coulomb_reset, "
-       "no_tension, characteristic_velocity, dt, duration, settle_time, record_every"},
+       "no_tension, characteristic_velocity, coulomb_load, flores_impact_speed, flores_rest_speed, dt, duration, "
+       "settle_time, record_every"},
       {edited("velocity = [0, 0, -1]",
               "impact = { normal_speed = 1, angle = 30, normal = [0, 0, -1], tangent = [1, 0, 0] }"),
        "bad.toml:20: bodies.ball.impact.angle: unknown key; expected one of normal_speed, angle_deg, "
@@ -554,6 +600,8 @@ TEST(ScenarioErrors, BadEnumString) {
        "bad.toml:7: run.tangential: expected one of multistep, onestep, got \"multi\""},
       {edited("dt = 1e-5", "dt = 1e-5\ncoulomb_reset = \"spring_dashpot\""),
        "bad.toml:7: run.coulomb_reset: expected one of spring, spring_and_dashpot, got \"spring_dashpot\""},
+      {edited("dt = 1e-5", "dt = 1e-5\ncoulomb_load = \"elastic\""),
+       "bad.toml:7: run.coulomb_load: expected one of repulsive, net, got \"elastic\""},
       {edited("velocity = [0, 0, -1]", "velocity = [0, 0, -1]\nmotion = \"moving\""),
        "bad.toml:21: bodies.ball.motion: expected one of free, fixed, prescribed, got \"moving\""},
       {with_appended("[materials.bead.cohesion]\nmodel = \"vdw\"\n"),

@@ -107,15 +107,28 @@ TEST(HookeImpact, MaxOverlapAndContactTime) {
   EXPECT_TRUE(std::isnan(hooke_max_overlap(0.5, 2000.0, 63.245553203368, 2.0)));
 }
 
+TEST(ImpactForce, PeakOfHookeAndHertz) {
+  // Undamped Hooke: k_n x_max = v sqrt(k_n M) = 2 sqrt(1000) N.
+  expect_rel(hooke_peak_force(0.5, 2000.0, 0.0, 2.0), 63.245553203368, 1e-12);
+  // xi = 0.25: an independent Runge-Kutta integration of M x'' = -k x - g x' (step 1e-7 s), the
+  // largest k x + g x' over the contact: 51.2734070 N.
+  expect_rel(hooke_peak_force(0.5, 2000.0, 15.8113883008419, 2.0), 51.2734070, 1e-7);
+  // From xi = 1/2 on, the largest force is the dashpot's at the first instant: no stationary peak.
+  EXPECT_TRUE(std::isnan(hooke_peak_force(0.5, 2000.0, 31.622776601684, 2.0)));
+  // Elastic Hertz, test 3 (M = 0.5 kg, R = 0.25 m, E* = 0.5 MPa / (2 (1 - 0.09)), v = 2 m/s): energy
+  // balance 2/5 k_n d^(5/2) = M v^2 / 2 gives k_n d^(3/2) = 5/4 M v^2 / d_max = 2.5 / 0.0113253872 N.
+  expect_rel(hertz_peak_force(0.5, 0.25, 0.5e6 / 1.82, 2.0), 2.5 / 0.011325387243248, 1e-9);
+}
+
 TEST(FloresImpact, RestitutionOfTheLaw) {
   // Small damping, by hand (physics.md eq. (71a)): e' = sqrt(1 - 4c/3) + O(c^2), c = 8/5 (1-e)/e.
   // e = 0.9999: c = 1.6e-4 / 0.9999 = 1.600160e-4; 1 - 4c/3 = 0.999786645; sqrt = 0.99989332.
   expect_rel(flores_restitution(0.9999, 2.0, 2.0), 0.99989332, 1e-7);
   // e = 1 is clamped to 1 - eps: no damping, e' = 1.
   EXPECT_NEAR(flores_restitution(1.0, 2.0, 2.0), 1.0, 1e-9);
-  // A slower impact than v_c is damped less: c scales with v / v_o (eq. (22)).
+  // An impact slower than its v_o is damped less: c scales with v / v_o (eq. (71a)).
   EXPECT_GT(flores_restitution(0.5, 1.0, 2.0), flores_restitution(0.5, 2.0, 2.0));
-  EXPECT_EQ(flores_restitution(0.5, 4.0, 2.0), flores_restitution(0.5, 2.0, 2.0));  // v_o = v: scale-free
+  EXPECT_EQ(flores_restitution(0.5, 4.0, 4.0), flores_restitution(0.5, 2.0, 2.0));  // v_o = v: scale-free
   // Below e = 0.8 the law returns less than e (Flores et al. 2011): e = 0.5 gives 0.4704448, from an
   // independent integration (a Python RK4 at steps 1e-4 and 5e-5 agreeing to 1e-13).
   expect_rel(flores_restitution(0.5, 2.0, 2.0), 0.47044477932665, 1e-10);

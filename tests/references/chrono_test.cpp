@@ -133,11 +133,12 @@ TEST(ChronoRecorded, SlidingBox) {
   const RecordedCase& hooke = find("sliding", "box v0=5", "hooke", "mc/OneStep");
   EXPECT_EQ(hooke.values.at("distance"), 2.5484);
   EXPECT_EQ(hooke.values.at("stop_time"), 1.02021);
-  // t5_mc_sphere_norot.csv: compared with our box case, marked as not our case.
-  const RecordedCase& sphere = find("sliding", "box v0=5", "hooke", "mc/MultiStep/sphere no rotation");
+  // t5_mc_sphere_norot.csv: matched with our sphere whose rotation is locked (5e), not with the box.
+  const RecordedCase& sphere =
+      find("sliding_sphere_locked", "sphere v0=5", "hooke", "mc/MultiStep/sphere no rotation");
   EXPECT_EQ(sphere.values.at("distance"), 2.54866);
-  EXPECT_TRUE(any_contains(sphere.parameter_mismatches, "shape: recorded a sphere with its rotation locked"));
-  EXPECT_TRUE(any_contains(sphere.parameter_mismatches, "no matching case"));
+  EXPECT_FALSE(any_contains(sphere.parameter_mismatches, "shape:"));
+  EXPECT_FALSE(any_contains(sphere.parameter_mismatches, "no matching case"));
 }
 
 TEST(ChronoRecorded, RollingAndSpinning) {
@@ -179,9 +180,9 @@ TEST(ChronoRecorded, VariantsAndEveryRowMatched) {
   EXPECT_EQ(variants, expected);
   // 30 + 42 + 42 + 66 * 3 + 6 + 6 + 2 + 6 * 2 + 2 + 6 * 2 + 2 data rows in the 15 files.
   EXPECT_EQ(recorded().size(), 30u + 42 + 42 + 198 + 14 + 14 + 14);
-  // Only the e = 0.9 and locked-sphere runs lack a case of ours.
+  // Only the e = 0.9 runs lack a case of ours.
   for (const RecordedCase& rc : recorded()) {
-    const bool other_run = rc.variant.find("e0.9") != std::string::npos || rc.variant.find("sphere") != std::string::npos;
+    const bool other_run = rc.variant.find("e0.9") != std::string::npos;
     EXPECT_EQ(any_contains(rc.parameter_mismatches, "no matching case"), other_run) << rc.source;
   }
 }

@@ -5,9 +5,10 @@
 
 namespace demcheck::kinds::normal_impact {
 
-// e_out, contact_time, max_overlap
+// e_out, contact_time, max_overlap, peak_normal_force
 void observe(const Case& c, const Trajectory& t, Observables& o);
-// e_out; hertz with e == 1 also contact_time, max_overlap
+// e_out; hertz with e == 1 also contact_time, max_overlap, peak_normal_force; hooke contact_time and
+// max_overlap where the contact ends in the run, peak_normal_force for xi < 1/2
 Expectations predict(const Case& c);
 nlohmann::json pictures(const std::string& test);
 

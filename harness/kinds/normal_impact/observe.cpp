@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 
 #include "normal_impact.h"
 #include "harness/observe/observables_util.h"
@@ -46,6 +47,16 @@ void observe(const Case& c, const Trajectory& t, Observables& o) {
     if (begin < t.frames.size() && end == t.frames.size()) max_overlap = std::max(max_overlap, -g);
   }
   o.values["max_overlap"] = max_overlap;
+  // The largest normal force along n on j over the recorded frames of the contact (eqs. (69a), (71c)).
+  double peak = kNaN;
+  for (std::size_t k = begin; k < std::min(end, t.frames.size()); ++k)
+    for (const ContactSample& s : t.frames[k].contacts)
+      if (obs::joins(s, i, j)) {
+        const double f = std::abs(s.normal_force.dot(s.normal));
+        peak = std::isnan(peak) ? f : std::max(peak, f);
+      }
+  o.values["peak_normal_force"] = peak;
+  if (std::isnan(peak)) o.notes["peak_normal_force"] = "no contact force recorded on the frames of the contact";
   if (begin > 0 && begin < t.frames.size() && end < t.frames.size()) {
     const double start = obs::zero_crossing(t.frames[begin - 1], t.frames[begin], gap);
     const double stop = obs::zero_crossing(t.frames[end - 1], t.frames[end], gap);

@@ -1,6 +1,5 @@
-#include <cmath>
-
 #include <algorithm>
+#include <cmath>
 
 #include "demcheck/analytic/case_values.h"
 #include "demcheck/parameterisation/parameterisation.h"
@@ -24,7 +23,7 @@ Expectations predict(const Case& c) {
   Expectations out;
   if (c.model == NormalModel::flores) {
     if (impact_speed > 0.0)
-      out["e_out"] = {flores_restitution(p.restitution, impact_speed, c.characteristic_velocity),
+      out["e_out"] = {flores_restitution(p.restitution, impact_speed, flores_reference_speed(c, impact_speed)),
                       "e' of the Flores law, integrated (physics.md eq. (71a)); below e = 0.8 it is less than e by "
                       "design (Flores et al. 2011)"};
     return out;
@@ -43,6 +42,9 @@ Expectations predict(const Case& c) {
     out["contact_time"] = {t_c, "Hooke t_c = pi sqrt(M / (k_n (1 - xi^2))) (physics.md eq. (58))"};
     out["max_overlap"] = {hooke_max_overlap(p.effective_mass, k_n, g_n, impact_speed),
                           "Hooke (v / w_n) exp(-xi / sqrt(1 - xi^2) atan(sqrt(1 - xi^2) / xi)) (physics.md eq. (71b))"};
+    const double peak = hooke_peak_force(p.effective_mass, k_n, g_n, impact_speed);
+    if (!std::isnan(peak))
+      out["peak_normal_force"] = {peak, "Hooke k_n x + g_n x' at its stationary point (physics.md eq. (71c)), xi < 1/2"};
     return out;
   }
   if (c.model != NormalModel::hertz || p.restitution != 1.0) return out;
@@ -52,6 +54,9 @@ Expectations predict(const Case& c) {
   out["max_overlap"] = {
       hertz_max_overlap(p.effective_mass, p.effective_radius, p.effective_young, impact_speed),
       "Hertz (15 M v^2 / (16 E* sqrt(R)))^(2/5), k_n of physics.md eq. (17)"};
+  out["peak_normal_force"] = {
+      hertz_peak_force(p.effective_mass, p.effective_radius, p.effective_young, impact_speed),
+      "Hertz k_n delta_max^(3/2) = 5/4 M v^2 / delta_max (physics.md eq. (69a))"};
   return out;
 }
 

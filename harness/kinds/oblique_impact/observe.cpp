@@ -10,7 +10,8 @@ namespace demcheck::kinds::oblique_impact {
 using obs::kNaN;
 
 // docs/physics.md sec. 7.4, eq. 76: e_t = v_t' . t0 / |v_t0| of the centre (Wu et al. 2003), e_n
-// likewise along the plate normal, omega' = |w'|; slid_throughout = 1 if the Coulomb clip was active
+// likewise along the plate normal, omega' = |w'|; signed, eq. (76a): v_t_out = v' . t0 and
+// omega_out_signed = w' . (n_p x t0), positive for the forward roll that friction drives; slid_throughout = 1 if the Coulomb clip was active
 // at every recorded step of the contact at which the normal force pushes the bodies apart
 // (record_every = 1 makes that every such step). A damped contact ends with a short attraction, the
 // dashpot outweighing the spring (physics.md sec. 2.6); there |F_n| is small and passes through 0, the
@@ -25,7 +26,7 @@ void observe(const Case& c, const Trajectory& t, Observables& o) {
   o.values["phi_deg"] = std::atan2(v0_t.norm(), v0_n) * 180.0 / obs::kPi;
   const obs::ContactSpan span = obs::contact_span(t, body, plate);
   if (!span.began || !span.ended) {
-    for (const char* m : {"e_t", "e_n", "omega_out", "slid_throughout"}) {
+    for (const char* m : {"e_t", "e_n", "omega_out", "omega_out_signed", "v_t_out", "slid_throughout"}) {
       o.values[m] = kNaN;
       o.notes[m] = span.began ? "the contact did not end within the run" : "the sphere never touched the plate";
     }
@@ -35,6 +36,9 @@ void observe(const Case& c, const Trajectory& t, Observables& o) {
   o.values["e_t"] = v0_t.norm() > 0.0 ? after.velocity.dot(v0_t.normalized()) / v0_t.norm() : kNaN;
   o.values["e_n"] = after.velocity.dot(up) / v0_n;
   o.values["omega_out"] = after.angular_velocity.norm();
+  const Vec3 t0 = v0_t.norm() > 0.0 ? Vec3(v0_t.normalized()) : Vec3(Vec3::Zero());
+  o.values["v_t_out"] = v0_t.norm() > 0.0 ? after.velocity.dot(t0) : kNaN;
+  o.values["omega_out_signed"] = v0_t.norm() > 0.0 ? after.angular_velocity.dot(up.cross(t0)) : kNaN;
   bool slid = true;
   for (std::size_t k = span.begin; k < span.end; ++k)
     for (const ContactSample& s : t.frames[k].contacts)

@@ -39,6 +39,10 @@ Expectations predict(const Case& c) {
                       "|w'| = 5/2 mu (1+e) v_n / r (physics.md eq. (74)), phi >= phi_th"};
   out["e_t"] = {tangential_restitution(p.friction, p.restitution, impact.angle),
                 "e_t = 1 - mu (1+e) / tan(phi) (physics.md eq. (75)), phi >= phi_th"};
+  // Signed (physics.md eq. (76a)): friction spins the sphere forward and slows it along t0.
+  out["omega_out_signed"] = {out["omega_out"].value, "w' . (n x t0) = +5/2 mu (1+e) v_n / r (physics.md eqs. (74), (76a))"};
+  out["v_t_out"] = {out["e_t"].value * impact.normal_speed * std::tan(impact.angle),
+                    "v' . t0 = e_t v_n tan(phi) (physics.md eqs. (75), (76a))"};
   return out;
 }
 

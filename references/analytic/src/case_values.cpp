@@ -75,4 +75,12 @@ PairStiffness stiffness_of(const Case& c, const Pair& p) {
 
 double gravity_of(const Case& c) { return c.gravity.norm(); }
 
+double flores_reference_speed(const Case& c, double impact_speed) {
+  if (c.flores_impact_speed == FloresImpactSpeed::floored_at_vc)
+    return std::max(impact_speed, c.characteristic_velocity);
+  return impact_speed < c.flores_rest_speed ? c.characteristic_velocity : impact_speed;
+}
+
+int resting_contact_points(const BodySpec& body) { return body.shape == Shape::box ? 4 : 1; }
+
 }  // namespace demcheck::analytic

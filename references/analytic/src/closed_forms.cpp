@@ -53,10 +53,9 @@ double hertz_contact_time(double effective_mass, double effective_radius, double
 // physics.md eq. (71a): with x = delta / L, L = (M v^2 / k_n)^(2/5) and s = t v / L, law (20) becomes
 // x'' = -x^(3/2) (1 + c x'), c = 8/5 (1 - e)/e (v / v_o), x(0) = 0, x'(0) = 1; e' = -x' where x
 // returns to 0. M, R, E* and v drop out: e' depends on e and v / v_o only.
-double flores_restitution(double restitution, double impact_speed, double characteristic_speed) {
-  // physics.md eq. (23): e in [0.01, 1 - eps]; eq. (22): v_o = max(v, v_c)
+double flores_restitution(double restitution, double impact_speed, double reference_speed) {
+  // physics.md eq. (23): e in [0.01, 1 - eps]
   const double e = std::clamp(restitution, 0.01, 1.0 - std::numeric_limits<double>::epsilon());
-  const double reference_speed = std::max(impact_speed, characteristic_speed);
   const double c = 1.6 * (1.0 - e) / e * (impact_speed / reference_speed);
   constexpr double h = 1e-4;
   constexpr int max_steps = 10'000'000;  // the scaled contact lasts about 3.2 (e = 1) to 10 units
@@ -196,6 +195,25 @@ double hooke_max_overlap(double effective_mass, double normal_stiffness, double 
   const double w_n = std::sqrt(normal_stiffness / effective_mass);
   const double root = std::sqrt(1.0 - xi * xi);
   return impact_speed / w_n * std::exp(-xi / root * std::atan2(root, xi));
+}
+
+// x = (v / w_d) exp(-a t) sin(w_d t); F / M = w_n^2 x + 2 a x' = (v / w_d) exp(-a t) ((w_d^2 - a^2)
+// sin(w_d t) + 2 a w_d cos(w_d t)), stationary where tan(w_d t) = w_d (w_d^2 - 3 a^2) / (a (3 w_d^2 - a^2)).
+double hooke_peak_force(double effective_mass, double normal_stiffness, double normal_damping, double impact_speed) {
+  const double xi = hooke_damping_ratio(normal_damping, effective_mass, normal_stiffness);
+  if (xi >= 0.5) return nan;
+  const double w_n = std::sqrt(normal_stiffness / effective_mass);
+  const double a = xi * w_n;
+  const double w_d = w_n * std::sqrt(1.0 - xi * xi);
+  const double phase = std::atan2(w_d * (w_d * w_d - 3.0 * a * a), a * (3.0 * w_d * w_d - a * a));
+  const double t = phase / w_d;
+  return effective_mass * impact_speed / w_d * std::exp(-a * t) *
+         ((w_d * w_d - a * a) * std::sin(phase) + 2.0 * a * w_d * std::cos(phase));
+}
+
+double hertz_peak_force(double effective_mass, double effective_radius, double effective_young, double impact_speed) {
+  const double overlap = hertz_max_overlap(effective_mass, effective_radius, effective_young, impact_speed);
+  return 4.0 / 3.0 * effective_young * std::sqrt(effective_radius) * std::pow(overlap, 1.5);
 }
 
 }  // namespace demcheck::analytic

@@ -119,7 +119,7 @@ Capabilities capabilities() {
   Capabilities c;
   c.features = {"kind:stack", "kind:cohesion", "kind:normal_impact", "kind:oblique_impact", "kind:sliding", "kind:rolling", "kind:spinning",
                 "normal:hooke", "normal:hertz", "normal:flores", "tangential:multistep", "tangential:onestep",
-                "coulomb_reset:spring", "coulomb_reset:spring_and_dashpot", "no_tension", "shape:sphere",
+                "coulomb_reset:spring", "coulomb_reset:spring_and_dashpot", "no_tension", "lock_rotation", "shape:sphere",
                 "shape:plate", "shape:box", "motion:free", "motion:fixed", "plates:many", "rolling_friction",
                 "spinning_friction", "settle", "gravity_start"};
   c.reasons = {

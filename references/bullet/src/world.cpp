@@ -129,6 +129,7 @@ CaseWorld::CaseWorld(const Case& c) : case_(c) {
     body.setActivationState(DISABLE_DEACTIVATION);
     body.setUserPointer(&table_);
     body.setUserIndex(k);
+    if (spec.lock_rotation) body.setAngularFactor(btScalar(0.0));  // translates only
     if (dynamic && !settle) {
       body.setLinearVelocity(to_bullet(spec.velocity));
       body.setAngularVelocity(to_bullet(spec.angular_velocity));

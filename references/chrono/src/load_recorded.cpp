@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 
 #include <fmt/format.h>
 
@@ -28,16 +29,21 @@ std::vector<const Case*> cases_of(const std::vector<Scenario>& scenarios, const 
   return found;
 }
 
-const Case* matching_case(const std::vector<const Case*>& cases, const RecordedRun& run) {
+// The first case of the run's model and sweep value whose scenario parameters match the run's
+// (`matches`), else the first of that model and sweep value (its mismatches are then reported).
+const Case* matching_case(const std::vector<const Case*>& cases, const RecordedRun& run,
+                          const std::function<bool(const Case&)>& matches) {
+  const Case* first = nullptr;
   for (const Case* c : cases) {
     if (c->model != run.model) continue;
-    if (!run.sweep_value) {
-      if (c->sweep_name.empty()) return c;
-    } else if (!c->sweep_name.empty() && std::abs(c->sweep_value - *run.sweep_value) <= kSameSweepValue) {
-      return c;
-    }
+    const bool same_value = !run.sweep_value
+                                ? c->sweep_name.empty()
+                                : !c->sweep_name.empty() && std::abs(c->sweep_value - *run.sweep_value) <= kSameSweepValue;
+    if (!same_value) continue;
+    if (matches(*c)) return c;
+    if (first == nullptr) first = c;
   }
-  return nullptr;
+  return first;
 }
 
 // Our label for a value no case of ours has: "{sweep name}={value}" with the decimals of the
@@ -124,7 +130,11 @@ void read_file(const std::string& path, const std::vector<Scenario>& scenarios, 
     rc.source = run.source;
     rc.values = std::move(metrics.values);
     rc.notes = std::move(metrics.notes);
-    const Case* c = matching_case(cases, run);
+    const Case* c = matching_case(cases, run, [&](const Case& candidate) {
+      bool defining = false;
+      compare_parameters(run.settings, candidate, defining);
+      return !defining;
+    });
     rc.test = c != nullptr ? c->test : !cases.empty() ? cases.front()->test : std::string(test->kind);
     rc.case_label = c != nullptr ? c->label : label_without_case(cases, run);
     if (c == nullptr) {

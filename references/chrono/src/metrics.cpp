@@ -96,7 +96,7 @@ void sliding_metrics(const CsvTable& t, const CsvRow& row, const RecordedRun& ru
       note(m, metric, "MultiStep: the box's four corner contacts appear to share one tangential history slot, "
                       "so the box overshoots 2.548 m or never stops (physics.md sec. 9)");
   if (run.settings.shape == "sphere_norot")
-    note(m, "distance", "a sphere with its rotation locked, not our box: one contact point, no corner history");
+    note(m, "distance", "a sphere with its rotation locked: one contact point, no corner history");
 }
 
 void rolling_metrics(const CsvTable& t, const CsvRow& row, const RecordedRun& run, RecordedMetrics& m) {

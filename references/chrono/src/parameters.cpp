@@ -107,9 +107,12 @@ std::vector<std::string> compare_parameters(const RecordedSettings& r, const Cas
   const BodySpec* mover = moving_body(c);
   if (mover != nullptr) {
     const bool ours_box = mover->shape == Shape::box;
+    const bool ours_locked = !ours_box && mover->lock_rotation;
     if (r.shape == "box" && !ours_box) cmp.differ("shape: recorded a box, our case a sphere", true);
     if (r.shape == "sphere" && ours_box) cmp.differ("shape: recorded a sphere, our case a box", true);
-    if (r.shape == "sphere_norot")
+    if (r.shape == "sphere" && ours_locked)
+      cmp.differ("shape: recorded a free sphere, our case a sphere with its rotation locked", true);
+    if (r.shape == "sphere_norot" && !ours_locked)
       cmp.differ(std::string("shape: recorded a sphere with its rotation locked, our case a ") +
                      (ours_box ? "box" : "free sphere"), true);
   }

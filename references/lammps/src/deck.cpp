@@ -122,7 +122,16 @@ void write_block(std::ostringstream& deck, const std::vector<Case>& group, const
     deck << fmt::format("fix container_{} all wall/gran granular {} {}plane {} {}\n", w + 1, wall.coefficients,
                         wall.axis, wall.below ? at : "NULL", wall.below ? "NULL" : at);
   }
-  deck << "fix integrate all nve/sphere\n";
+  // A body with its rotation locked translates only: fix nve keeps its omega, nve/sphere turns the rest.
+  std::vector<int> locked;
+  for (const AtomRef& a : block.atoms)
+    if (group[a.case_index].bodies[a.body].lock_rotation) locked.push_back(a.id);
+  if (locked.empty()) {
+    deck << "fix integrate all nve/sphere\n";
+  } else {
+    deck << fmt::format("group locked id{}\ngroup turning subtract all locked\n", ids(locked));
+    deck << "fix integrate turning nve/sphere\nfix integrate_locked locked nve\n";
+  }
   deck << fmt::format("timestep {}\n", g17(first.dt));
   deck << "thermo 0\n";
   auto gravity_fixes = [&] {

@@ -218,7 +218,7 @@ Capabilities capabilities() {
   Capabilities c;
   c.features = {"kind:stack", "kind:cohesion", "kind:normal_impact", "kind:oblique_impact", "kind:sliding", "kind:rolling", "kind:spinning", "kind:settling",
                 "normal:hooke", "normal:hertz", "tangential:multistep", "coulomb_reset:spring",
-                "coulomb_reset:spring_and_dashpot", "no_tension", "shape:sphere", "shape:plate", "motion:free",
+                "coulomb_reset:spring_and_dashpot", "no_tension", "lock_rotation", "shape:sphere", "shape:plate", "motion:free",
                 "motion:fixed", "plates:many", "rolling_friction", "spinning_friction", "settle", "gravity_start",
                 "stop_when_settled"};
   c.reasons = {

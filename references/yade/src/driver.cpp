@@ -74,6 +74,8 @@ def run_scene(entry):
             s.state.mass = b['mass']
             inertia = 0.4 * b['mass'] * b['radius'] ** 2
             s.state.inertia = Vector3(inertia, inertia, inertia)
+            if b['lock_rotation']:
+                s.state.blockedDOFs = 'XYZ'   # rotations blocked: the sphere translates only
             row.append(bid)
             owner[bid] = (k, bi)
         ids.append(row)

@@ -127,7 +127,7 @@ bool axis_aligned(const Vec3& n) {
 json body_json(const BodySpec& b) {
   json j{{"name", b.name}, {"shape", b.shape == Shape::plate ? "plate" : "sphere"},
          {"fixed", b.motion == Motion::fixed}, {"position", vec(b.position)}, {"velocity", vec(b.velocity)},
-         {"angular_velocity", vec(b.angular_velocity)}};
+         {"angular_velocity", vec(b.angular_velocity)}, {"lock_rotation", b.lock_rotation}};
   if (b.shape == Shape::plate) j["normal"] = vec(b.normal.normalized());
   else {
     j["radius"] = b.radius;

@@ -127,12 +127,14 @@ Capabilities capabilities() {
   Capabilities c;
   c.features = {"kind:stack", "kind:cohesion", "kind:normal_impact", "kind:oblique_impact", "kind:sliding", "kind:rolling", "kind:spinning",
                 "normal:hooke", "normal:hertz", "tangential:multistep", "coulomb_reset:spring", "no_tension",
-                "shape:sphere", "shape:plate", "motion:free", "motion:fixed", "cohesion:constant",
-                "rolling_friction", "spinning_friction", "settle", "gravity_start"};
+                "shape:sphere", "shape:plate", "motion:free", "motion:fixed", "lock_rotation", "cohesion:constant",
+                "coulomb_load:repulsive", "rolling_friction", "spinning_friction", "settle", "gravity_start"};
   c.reasons = {
       {"kind:settling", "the YADE adapter maps one plate and sets the Hertz law's rolling resistance contact by "
                         "contact from Python: a settling bed is not mapped"},
       {"normal:flores", "YADE has no Flores (hysteretic delta^(3/2)) normal law"},
+      {"coulomb_load:net", "YADE's Hertz-Mindlin law with adhesion limits the shear force at tan(phi) (F_adhesion + "
+                           "|F_n|) (after Thornton 1991): the repulsive load, not the net one"},
       {"tangential:onestep", "YADE's tangential laws always accumulate the displacement; no one-step mode"},
       {"coulomb_reset:spring_and_dashpot", "YADE's Coulomb clip rescales the elastic shear force only "
                                            "(coulomb_reset = spring)"},

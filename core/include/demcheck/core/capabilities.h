@@ -18,9 +18,12 @@ namespace demcheck {
 //   tangential:<mode>          the tangential history mode
 //   coulomb_reset:<rule>       what the Coulomb clip does to the stored displacement
 //   no_tension                 the F_n >= 0 clamp
+//   flores_impact_speed:<rule> Flores' v_o (a Flores case only)
+//   coulomb_load:<rule>        the load of the Coulomb limit (a case with cohesion only)
 //   shape:<shape>              a body of that shape
 //   motion:<motion>            a body of that motion (free, fixed, prescribed)
 //   plates:many                more than one plate
+//   lock_rotation              a body that translates only
 //   cohesion:<model>           a material with that cohesion law (none is not a feature)
 //   rolling_friction           a material with mu_r > 0
 //   spinning_friction          a material with mu_t > 0

@@ -37,6 +37,9 @@ struct BodySpec {
   Vec3 normal = Vec3::UnitZ();     // plate: unit outward normal (the side bodies live on)
   Vec3 velocity = Vec3::Zero();    // [m/s]
   Vec3 angular_velocity = Vec3::Zero();  // [rad/s]
+  bool lock_rotation = false;      // the body translates only: its angular velocity stays zero
+  std::string rest_on;             // a sphere placed at rest on this plate or fixed sphere, at its
+                                   // model's static overlap (docs/scenarios.md); "" = at `position`
 };
 
 // A tolerance on one metric, as stated in the scenario file. Models not listed are reported
@@ -98,6 +101,10 @@ struct Case {
   TangentialMode tangential = TangentialMode::multistep;
   CoulombReset coulomb_reset = CoulombReset::spring;  // what the Coulomb clip does to delta_t (types.h)
   bool no_tension = false;         // clamp F_n >= 0 (physics.md eq. (24))
+  CoulombLoad coulomb_load = CoulombLoad::repulsive;  // the load of the Coulomb limit with cohesion (eq. (33))
+  FloresImpactSpeed flores_impact_speed = FloresImpactSpeed::approach;  // Flores' v_o (eq. (22))
+  double flores_rest_speed = 0.01; // [m/s] a contact that begins slower than this is resting: v_o = v_c
+                                   // (eq. (22)); the file's default is 0.01 v_c
   double characteristic_velocity = 1.0;  // v_c [m/s] of the Hooke stiffness (physics.md eq. (14))
 
   double dt = 1e-5;                // [s]

@@ -33,6 +33,15 @@ enum class TangentialMode { multistep, onestep };
 // slips (v_t < g_t a / k_t): the sliding box of test 5 then travels ~2 mm too far.
 enum class CoulombReset { spring, spring_and_dashpot };
 
+// The normal load the Coulomb limit acts on where the bodies cohere (physics.md eq. (33)). repulsive:
+// the elastic plus dissipative force F_n alone; cohesion presses the contact together, so friction
+// grows with it (Thornton 1991; our default). net: F_n - F_c, the force the bodies exert on each other.
+enum class CoulombLoad { repulsive, net };
+
+// Flores' v_o of physics.md eq. (22): the contact's own approach speed (approach, the paper's "initial
+// relative contact velocity"; our default), or that speed floored at v_c (floored_at_vc, Chrono's code).
+enum class FloresImpactSpeed { approach, floored_at_vc };
+
 // physics.md sec. 4: cohesion models, all applied along -n while the bodies overlap.
 enum class CohesionModel { none, constant, dmt, perko };
 
@@ -104,6 +113,14 @@ inline constexpr std::array<Keyword<CoulombReset>, 2> kCoulombResetNames{{
     {"spring", CoulombReset::spring},
     {"spring_and_dashpot", CoulombReset::spring_and_dashpot},
 }};
+inline constexpr std::array<Keyword<CoulombLoad>, 2> kCoulombLoadNames{{
+    {"repulsive", CoulombLoad::repulsive},
+    {"net", CoulombLoad::net},
+}};
+inline constexpr std::array<Keyword<FloresImpactSpeed>, 2> kFloresImpactSpeedNames{{
+    {"approach", FloresImpactSpeed::approach},
+    {"floored_at_vc", FloresImpactSpeed::floored_at_vc},
+}};
 inline constexpr std::array<Keyword<CohesionModel>, 4> kCohesionModelNames{{
     {"none", CohesionModel::none},
     {"constant", CohesionModel::constant},
@@ -125,6 +142,8 @@ inline constexpr std::array<Keyword<Motion>, 3> kMotionNames{{
 inline const char* to_string(NormalModel m) { return name_of(kNormalModelNames, m).data(); }
 inline const char* to_string(TangentialMode m) { return name_of(kTangentialModeNames, m).data(); }
 inline const char* to_string(CoulombReset r) { return name_of(kCoulombResetNames, r).data(); }
+inline const char* to_string(CoulombLoad l) { return name_of(kCoulombLoadNames, l).data(); }
+inline const char* to_string(FloresImpactSpeed v) { return name_of(kFloresImpactSpeedNames, v).data(); }
 inline const char* to_string(CohesionModel m) { return name_of(kCohesionModelNames, m).data(); }
 inline const char* to_string(Shape s) { return name_of(kShapeNames, s).data(); }
 inline const char* to_string(Motion m) { return name_of(kMotionNames, m).data(); }

@@ -21,12 +21,18 @@ struct ContactStateOf {
 };
 using ContactState = ContactStateOf<double>;
 
-// A contact that begins. Flores needs v_o > 0; a contact that starts at rest (tests 2, 5-7) takes
-// v_o = v_c, as Chrono does (physics.md sec. 9). Impacts faster than v_c keep their own speed.
+// A contact that begins: Flores' v_o (physics.md eq. (22)). An impact keeps its own approach speed
+// -v_n; a contact that begins slower than the rest speed v_r begins at rest (placed touching, or
+// settling into contact), where (21) would be infinite, and takes v_c. Chrono's rule floors every
+// contact at v_c (floored_at_vc), which damps an impact slower than v_c less than its own speed would.
 template <class T>
 ContactStateOf<T> new_contact_state(const ContactGeometryOf<T>& g, const Settings& settings) {
   ContactStateOf<T> state;
-  state.impact_speed = lanes::max(T(-g.normal_speed), T(settings.characteristic_velocity));
+  const T approach = -g.normal_speed;
+  const T v_c = T(settings.characteristic_velocity);
+  state.impact_speed = settings.flores_impact_speed == FloresImpactSpeed::floored_at_vc
+                           ? lanes::max(approach, v_c)
+                           : lanes::select(approach < T(settings.flores_rest_speed), v_c, approach);
   return state;
 }
 
@@ -64,8 +70,10 @@ ContactForcesOf<T> contact_forces(const ContactCoefficientsOf<T>& pair, const Co
   const OverlapRootsOf<T> overlap = overlap_roots(g.overlap);
   f.normal_force = normal_force(pair.normal, overlap, g.normal_speed, state.impact_speed, settings.no_tension).total();
   f.cohesion = pair.cohesion;
-  // Coulomb limit |F_t| <= mu_s |F_n + F_c| with F_c = -C n (physics.md eq. (33)).
-  const T coulomb_limit = pair.friction * lanes::abs(f.normal_force - f.cohesion);
+  // Coulomb limit mu_s |F_n| on the repulsive force, or mu_s |F_n - F_c| on the net one (physics.md
+  // eqs. (33), (33a)).
+  const T load = settings.coulomb_load == CoulombLoad::net ? T(f.normal_force - f.cohesion) : f.normal_force;
+  const T coulomb_limit = pair.friction * lanes::abs(load);
   f.tangential = tangential_force(pair.tangential, g, overlap, state.tangential_displacement, coulomb_limit,
                                   settings.dt, settings.tangential, settings.coulomb_reset);
   state.tangential_displacement = f.tangential.displacement;

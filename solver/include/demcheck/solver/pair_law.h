@@ -28,6 +28,7 @@ struct Body {
   Vec3 velocity = Vec3::Zero();
   Vec3 angular_velocity = Vec3::Zero();
   Vec3 plate_normal = Vec3::UnitZ();  // plate: unit outward normal
+  bool lock_rotation = false;         // translates only: torques do not turn it (System only)
 };
 
 struct Settings {
@@ -35,6 +36,9 @@ struct Settings {
   TangentialMode tangential = TangentialMode::multistep;
   CoulombReset coulomb_reset = CoulombReset::spring;
   bool no_tension = false;
+  CoulombLoad coulomb_load = CoulombLoad::repulsive;  // physics.md eq. (33)
+  FloresImpactSpeed flores_impact_speed = FloresImpactSpeed::approach;  // physics.md eq. (22)
+  double flores_rest_speed = 0.01;       // [m/s] slower contacts begin at rest (eq. (22))
   double characteristic_velocity = 1.0;  // v_c [m/s]
   double dt = 1e-5;                      // [s]
   Vec3 gravity = Vec3::Zero();

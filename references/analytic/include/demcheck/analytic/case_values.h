@@ -35,4 +35,12 @@ Pair pair_of(const Case& c, const BodySpec& i, const BodySpec& j);
 PairStiffness stiffness_of(const Case& c, const Pair& p);
 double gravity_of(const Case& c);  // |g|
 
+// Flores' v_o for a contact that begins at `impact_speed` (physics.md eq. (22)): the impact's own
+// speed, v_c below the case's rest speed; with Chrono's rule (floored_at_vc) the larger of it and v_c.
+double flores_reference_speed(const Case& c, double impact_speed);
+
+// The contact points a body rests on a plate with: a box on a face has its four lower corners, a
+// sphere one point (physics.md sec. 7.5).
+int resting_contact_points(const BodySpec& body);
+
 }  // namespace demcheck::analytic

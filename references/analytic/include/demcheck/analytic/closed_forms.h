@@ -54,9 +54,9 @@ double hertz_contact_time(double effective_mass, double effective_radius, double
 // Flores' hysteresis damping (physics.md eqs. (20)-(22)) returns e' = e only for e near 1. Its own
 // e' follows from the one-dimensional contact alone, scaled free of M, k_n and v: integrated here
 // (classical Runge-Kutta, step 1e-4 of the scaled time, the end of contact interpolated), to about
-// 1e-12. `impact_speed` is the relative normal speed when the contact begins, `characteristic_speed`
-// the scenario's v_c (v_o = max of the two, eq. (22)); e is clamped as eq. (23) says.
-double flores_restitution(double restitution, double impact_speed, double characteristic_speed);
+// 1e-12. `impact_speed` is the relative normal speed when the contact begins, `reference_speed` the
+// contact's v_o of eq. (22) (case_values.h: flores_reference_speed); e is clamped as eq. (23) says.
+double flores_restitution(double restitution, double impact_speed, double reference_speed);
 
 // ---- Test 4, oblique impact of a non-rotating sphere on a plate (physics.md sec. 7.4) -----------------
 // physics.md eq. (73): phi_th = atan(7/2 mu (1 + e)) [rad], from the plate normal.
@@ -120,5 +120,13 @@ double hooke_contact_time(double effective_mass, double normal_stiffness, double
 // physics.md eq. (71b): the largest overlap of a Hooke impact at speed v, d_max = (v / w_n)
 // exp(-xi / sqrt(1 - xi^2) atan(sqrt(1 - xi^2) / xi)), w_n = sqrt(k_n / M); NaN at xi >= 1.
 double hooke_max_overlap(double effective_mass, double normal_stiffness, double normal_damping, double impact_speed);
+// physics.md eq. (71c): the largest normal force of a Hooke impact at speed v, F = k_n x + g_n x' of
+// the same solution at its stationary point w_d t* = atan2(w_d (w_d^2 - 3 a^2), a (3 w_d^2 - a^2)),
+// a = xi w_n, w_d = w_n sqrt(1 - xi^2). NaN at xi >= 1/2, where the force is largest at the first
+// instant of contact (the dashpot's g_n v) and falls from there.
+double hooke_peak_force(double effective_mass, double normal_stiffness, double normal_damping, double impact_speed);
+// physics.md eq. (69a): the largest force of an elastic Hertz impact, k_n delta_max^(3/2) with k_n of
+// eq. (17) and delta_max of eq. (69).
+double hertz_peak_force(double effective_mass, double effective_radius, double effective_young, double impact_speed);
 
 }  // namespace demcheck::analytic
