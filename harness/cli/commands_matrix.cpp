@@ -30,6 +30,9 @@ namespace demcheck {
 
 namespace {
 
+// Scenarios that only `demcheck nightly` runs: this folder inside the --scenarios folder.
+constexpr const char* kNightlyScenarioFolder = "nightly";
+
 std::vector<std::string> scenario_files(const std::string& dir) {
   std::vector<std::string> files;
   for (const auto& entry : std::filesystem::directory_iterator(dir))
@@ -114,7 +117,13 @@ int run_matrix_command(const MatrixCommandOptions& options, const std::string& k
   ScenarioOptions scenario_options;
   scenario_options.nightly = kind == "nightly";
   try {
-    for (const std::string& file : scenario_files(options.scenario_dir))
+    std::vector<std::string> files = scenario_files(options.scenario_dir);
+    // The nightly run adds the folder's nightly/ scenarios (the reduced-gravity matrix, too long for
+    // verify), after the folder's own, so that each recorded run meets its Earth case first.
+    const std::filesystem::path nightly_dir = std::filesystem::path(options.scenario_dir) / kNightlyScenarioFolder;
+    if (kind == "nightly" && std::filesystem::is_directory(nightly_dir))
+      for (const std::string& file : scenario_files(nightly_dir.string())) files.push_back(file);
+    for (const std::string& file : files)
       out.scenarios.push_back(load_scenario(file, scenario_options));
   } catch (const ScenarioError& e) {
     std::cerr << e.what() << "\n";

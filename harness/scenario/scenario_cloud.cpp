@@ -17,7 +17,8 @@ namespace {
 constexpr std::array<std::string_view, 11> kCloudKeys{
     "name", "count", "material", "density", "mean_radius", "radius_std", "radius_cutoff", "lo", "hi", "seed",
     "max_attempts"};
-constexpr std::array<std::string_view, 4> kStopKeys{"kinetic_energy", "min_time", "check_every", "hold_time"};
+constexpr std::array<std::string_view, 5> kStopKeys{"kinetic_energy", "kinetic_energy_relative", "min_time",
+                                                   "check_every", "hold_time"};
 
 // A cloud of a million spheres would be a different product (and a different memory budget).
 constexpr IntBound kCloudCount{1, 1'000'000};
@@ -97,6 +98,26 @@ void read_stop(const Section& root, Case& c) {
   StopWhenSettled& s = c.stop;
   s.enabled = true;
   s.kinetic_energy = stop->number_or("kinetic_energy", kPositive, s.kinetic_energy);
+  if (stop->has("kinetic_energy_relative")) {
+    // physics.md eq. (90a): a fraction of the free spheres' M |g| r_mean, the energy scale of a bed
+    // at rest under gravity, so that the criterion means the same at any g.
+    if (stop->has("kinetic_energy"))
+      stop->fail("kinetic_energy_relative", "expected either stop.kinetic_energy or stop.kinetic_energy_relative, not both");
+    const double fraction = stop->number("kinetic_energy_relative", kPositive);
+    double mass = 0.0, radii = 0.0;
+    int spheres = 0;
+    for (const BodySpec& b : c.bodies)
+      if (b.motion == Motion::free && b.shape == Shape::sphere) {
+        mass += b.mass;
+        radii += b.radius;
+        ++spheres;
+      }
+    const double scale = spheres > 0 ? mass * c.gravity.norm() * radii / spheres : 0.0;
+    if (!(scale > 0.0))
+      stop->fail("kinetic_energy_relative",
+                 "expected free spheres under gravity (the scale M |g| r_mean of the fraction is 0)");
+    s.kinetic_energy = fraction * scale;
+  }
   s.min_time = stop->number_or("min_time", kNonNegative, s.min_time);
   if (s.min_time >= c.duration)
     stop->fail("min_time", fmt::format("expected a time >= 0 and < run.duration ({} s), got {}",

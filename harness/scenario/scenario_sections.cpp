@@ -18,8 +18,11 @@ constexpr std::array<std::string_view, 9> kRunKeys{
     "models",   "tangential", "coulomb_reset", "no_tension",  "characteristic_velocity",
     "dt",       "duration",   "settle_time",   "record_every"};
 constexpr std::array<std::string_view, 3> kGravityKeys{"magnitude", "direction", "start_time"};
-constexpr std::array<std::string_view, 5> kObserveKeys{
-    "stop_speed", "stop_spin", "window_start", "roll_tolerance", "saturation_tolerance"};
+constexpr std::array<std::string_view, 8> kObserveKeys{
+    "stop_speed", "stop_spin", "window_start", "roll_tolerance", "saturation_tolerance",
+    "stop_speed_relative", "stop_spin_relative", "roll_tolerance_relative"};
+// A relative threshold is a fraction of the launch: below 1, or the body would count as stopped at once.
+constexpr Bound kFraction{0.0, 1.0, true, true};
 constexpr std::array<std::string_view, 6> kToleranceKeys{"metric", "kind", "value", "models", "codes", "why"};
 constexpr std::array<std::string_view, 5> kDivergenceKeys{"code", "variant", "metrics", "models", "reason"};
 constexpr std::array<std::string_view, 2> kToleranceKinds{"abs", "rel"};
@@ -126,6 +129,32 @@ void read_observe(const Section& root, Case& c) {
                               format_number(c.duration), format_number(p.window_start)));
   }
   p.roll_tolerance = observe->number_or("roll_tolerance", kPositive, p.roll_tolerance);
+  // physics.md eq. (85b): a threshold written as a fraction of the moving body's launch speed or spin
+  // scales with the test (a stop speed of 1e-3 m/s is 1% of a 0.1 m/s launch at low gravity).
+  const BodySpec* launched = nullptr;  // the first free body that is not a plate, as the observables choose
+  for (const BodySpec& b : c.bodies)
+    if (b.motion == Motion::free && b.shape != Shape::plate) {
+      launched = &b;
+      break;
+    }
+  auto relative = [&](std::string_view key, std::string_view absolute_key, double launch, std::string_view what,
+                      double& into) {
+    if (!observe->has(key)) return;
+    if (observe->has(absolute_key))
+      observe->fail(key, fmt::format("expected either observe.{} or observe.{}, not both", absolute_key, key));
+    const double fraction = observe->number(key, kFraction);
+    if (launched == nullptr || !(launch > 0.0))
+      observe->fail(key, fmt::format("expected a moving body launched with a non-zero {} (the scale of the "
+                                     "fraction){}", what,
+                                     launched == nullptr ? ", but the scene has no free body"
+                                                         : fmt::format(", but {} has none", launched->name)));
+    into = fraction * launch;
+  };
+  const double speed = launched != nullptr ? launched->velocity.norm() : 0.0;
+  const double spin = launched != nullptr ? launched->angular_velocity.norm() : 0.0;
+  relative("stop_speed_relative", "stop_speed", speed, "speed", p.stop_speed);
+  relative("stop_spin_relative", "stop_spin", spin, "angular velocity", p.stop_spin);
+  relative("roll_tolerance_relative", "roll_tolerance", speed, "speed", p.roll_tolerance);
   p.saturation_tolerance =
       observe->number_or("saturation_tolerance", kPositive, p.saturation_tolerance);
 }

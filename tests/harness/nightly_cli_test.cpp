@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "cli_helpers.h"
 
@@ -74,6 +75,31 @@ TEST(NightlyCli, TwoRunsThenAPlantedRegressionIsFlaggedByDiff) {
   json << in.rdbuf();
   EXPECT_NE(json.str().find("\"fail\""), std::string::npos);
   EXPECT_EQ(json.str().find("\"pass\""), std::string::npos);  // --only-failing
+  fs::remove_all(dir);
+}
+
+// The scenarios of the folder's nightly/ subfolder (the reduced-gravity matrix) run in nightly only.
+TEST(NightlyCli, TheNightlyFolderRunsInNightlyNotInVerify) {
+  const fs::path dir = fresh_dir("folder");
+  fs::create_directories(dir / "scenarios" / "nightly");
+  std::ofstream(dir / "scenarios" / "impact.toml") << impact(1e-5);
+  std::string slow = impact(1e-5);
+  slow.replace(slow.find("name = \"normal_impact\""), 22, "name = \"slow_impact\"\nkind = \"normal_impact\"");
+  std::ofstream(dir / "scenarios" / "nightly" / "slow.toml") << slow;
+  auto tests_in = [&](const fs::path& report) {
+    std::ifstream in(report / "results.json");
+    std::stringstream json;
+    json << in.rdbuf();
+    return std::pair{json.str().find("\"normal_impact\"") != std::string::npos,
+                     json.str().find("\"slow_impact\"") != std::string::npos};
+  };
+  Result r = demcheck(nightly(dir));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(tests_in(dir / "report"), std::pair(true, true));
+  r = demcheck("verify --solver-only --scenarios " + (dir / "scenarios").string() + " --out " +
+               (dir / "verify").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(tests_in(dir / "verify"), std::pair(true, false));
   fs::remove_all(dir);
 }
 

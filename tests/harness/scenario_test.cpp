@@ -365,10 +365,10 @@ TEST(ScenarioDocs, FullExampleParses) {
   EXPECT_EQ(s.cases.back().label, "e=1.00");
 }
 
-// Every scenario shipped in harness/scenarios/ is a valid file.
+// Every scenario shipped in harness/scenarios/ and its nightly/ folder is a valid file.
 TEST(ScenarioShipped, AllParse) {
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(test::bundled_scenario_dir())) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(test::bundled_scenario_dir())) {
     if (entry.path().extension() != ".toml") continue;
     SCOPED_TRACE(entry.path().string());
     EXPECT_NO_THROW({
@@ -395,6 +395,56 @@ void expect_errors(const std::vector<Bad>& cases) {
 // The sweep block appended to kMinimal starts at line 27.
 std::string with_sweep(std::string_view body) {
   return with_appended("[sweep]\nname = \"e\"\ntarget = \"materials.bead.restitution\"\n" + std::string(body));
+}
+
+// Thresholds as fractions of the launch (physics.md eq. (85b)): the moving body's launch speed and
+// spin set observe.stop_speed, stop_spin and roll_tolerance, so a slow low-gravity launch is stopped
+// at the same fraction of its speed as the Earth test (a fixed 1e-3 m/s would be 10% of 0.01 m/s).
+TEST(ScenarioObserve, RelativeThresholdsScaleWithTheLaunch) {
+  const std::string text = edited("velocity = [0, 0, -1]", "velocity = [0.03, 0, -0.04]\nangular_velocity = [0, 0, 2e-3]") +
+                           "[observe]\nstop_speed_relative = 1e-3\nstop_spin_relative = 0.5\nroll_tolerance_relative = 2e-3\n";
+  const Case c = parse_scenario(text, "slow.toml").cases.front();
+  EXPECT_DOUBLE_EQ(c.observe.stop_speed, 1e-3 * 0.05);
+  EXPECT_DOUBLE_EQ(c.observe.stop_spin, 0.5 * 2e-3);
+  EXPECT_DOUBLE_EQ(c.observe.roll_tolerance, 2e-3 * 0.05);
+}
+
+TEST(ScenarioObserve, RelativeThresholdsFollowASweptLaunch) {
+  const std::string text = with_appended("[observe]\nstop_speed_relative = 0.1\n[sweep]\nname = \"v\"\n"
+                                         "target = \"bodies.ball.velocity[2]\"\nvalues = [-1, -0.01]\n");
+  const Scenario s = parse_scenario(text, "swept.toml");
+  ASSERT_EQ(s.cases.size(), 4u);
+  EXPECT_DOUBLE_EQ(s.cases[0].observe.stop_speed, 0.1);
+  EXPECT_DOUBLE_EQ(s.cases[1].observe.stop_speed, 0.001);
+}
+
+TEST(ScenarioErrors, RelativeThresholds) {
+  expect_errors({
+      {with_appended("[observe]\nstop_speed = 1e-3\nstop_speed_relative = 1e-3\n"),
+       "bad.toml:29: observe.stop_speed_relative: expected either observe.stop_speed or "
+       "observe.stop_speed_relative, not both"},
+      {with_appended("[observe]\nstop_speed_relative = 1\n"),
+       "bad.toml:28: observe.stop_speed_relative: expected a number in (0, 1), got 1"},
+      {with_appended("[observe]\nstop_spin_relative = 1e-3\n"),
+       "bad.toml:28: observe.stop_spin_relative: expected a moving body launched with a non-zero angular velocity "
+       "(the scale of the fraction), but ball has none"},
+  });
+}
+
+// physics.md eq. (90a): stop.kinetic_energy_relative is a fraction of the free spheres' M |g| r_mean.
+TEST(ScenarioStop, RelativeKineticEnergyScalesWithGravity) {
+  const std::string base = with_appended("[gravity]\nmagnitude = 1.62\n[stop]\nkinetic_energy_relative = 2e-10\n");
+  const Case c = parse_scenario(base, "moon.toml").cases.front();
+  EXPECT_TRUE(c.stop.enabled);
+  EXPECT_DOUBLE_EQ(c.stop.kinetic_energy, 2e-10 * 1.0 * 1.62 * 0.5);
+  expect_errors({
+      {with_appended("[stop]\nkinetic_energy_relative = 2e-10\n"),
+       "bad.toml:28: stop.kinetic_energy_relative: expected free spheres under gravity (the scale M |g| r_mean of "
+       "the fraction is 0)"},
+      {with_appended("[gravity]\nmagnitude = 1.62\n[stop]\nkinetic_energy = 1e-9\nkinetic_energy_relative = 2e-10\n"),
+       "bad.toml:31: stop.kinetic_energy_relative: expected either stop.kinetic_energy or "
+       "stop.kinetic_energy_relative, not both"},
+  });
 }
 
 TEST(ScenarioErrors, TomlSyntax) {
