@@ -172,7 +172,7 @@ TEST(Predict, StackOrdersByHeight) {
                            {sphere("high", Vec3(0, 0, 1.5)), plate(), sphere("low", Vec3(0, 0, 0.5))},
                            down);
   const auto p = predict(c);
-  ASSERT_EQ(p.size(), 4u);
+  ASSERT_EQ(p.size(), 5u);
   // plate-low: R = 0.5, load 2 * 9.81: (19.62 / 259013.47)^(2/3) = 1.7902668e-3
   expect_rel(p.at("overlap_plate_low").value, 1.7902668305e-3, hand_rel);
   // low-high: R = 0.25, k_n = 4/3 * 274725.27 * 0.5 = 183150.18; (9.81 / 183150.18)^(2/3)
@@ -180,6 +180,8 @@ TEST(Predict, StackOrdersByHeight) {
   expect_rel(p.at("overlap_low_high").value, 1.4209357250e-3, hand_rel);
   EXPECT_EQ(p.at("lateral_drift_max").value, 0.0);
   EXPECT_EQ(p.at("spin_max").value, 0.0);
+  // At rest: without an expected value the scenario's max_speed_end tolerance held nothing.
+  EXPECT_EQ(p.at("max_speed_end").value, 0.0);
 }
 
 TEST(Predict, CohesionHoldsSeparatesKnifeEdge) {

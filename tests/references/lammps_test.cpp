@@ -105,6 +105,19 @@ TEST(LammpsDeck, MatchesGoldenFiles) {
   expect_golden("spinning_hertz_naive.in", make_deck(cases_of(spin, NormalModel::hertz), Mapping::naive));
 }
 
+// Every dumped number carries a double's 17 significant digits: the overlaps are read back from the
+// positions, and at low gravity an overlap of 4e-7 m beside a centre 4 m up kept only 5 of 12 digits
+// (the reduced-gravity stack differed from the solver by 2.6e-6 relative, physics.md sec. 7.8).
+TEST(LammpsDeck, DumpsFullDoublePrecision) {
+  const std::string deck = make_deck(cases_of(load_bundled("1_stack.toml"), NormalModel::hooke), Mapping::workaround);
+  std::size_t formats = 0;
+  for (std::size_t at = deck.find("format float"); at != std::string::npos; at = deck.find("format float", at + 1)) {
+    EXPECT_EQ(deck.substr(at, 18), "format float %.17g");
+    ++formats;
+  }
+  EXPECT_EQ(formats, 2u);  // the atoms and the sphere pairs
+}
+
 TEST(LammpsDump, ParsesCapturedDumps) {
   // Captured from `lmp` running tests/data/lammps/normal_impact_hooke.in (first frames, both dumps).
   const fs::path dir = fs::path(test::test_data_dir()) / "lammps";

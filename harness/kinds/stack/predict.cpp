@@ -33,6 +33,7 @@ Expectations predict(const Case& c) {
   }
   out["lateral_drift_max"] = {0.0, "head-on contacts give no lateral force (physics.md sec. 7.1)"};
   out["spin_max"] = {0.0, "head-on contacts give no torque (physics.md sec. 7.1)"};
+  out["max_speed_end"] = {0.0, "the stack comes to rest (physics.md sec. 7.1)"};
   return out;
 }
 

@@ -159,7 +159,7 @@ void write_block(std::ostringstream& deck, const std::vector<Case>& group, const
   const bool thinned = every != first.record_every;
   if (thinned) stick_fixes(deck, block);
   deck << fmt::format("dump atoms all custom {} atoms_{}.dump {}\n", every, b, atom_columns(block, thinned));
-  deck << "dump_modify atoms format float %.12g sort id\n";
+  deck << "dump_modify atoms format float %.17g sort id\n";
   if (block.has_pairs) {
     // Sphere pairs: atom ids and the force on the first atom (compute pair/local, same neighbour loop).
     deck << "compute pair_atoms all property/local patom1 patom2\n";
@@ -167,7 +167,7 @@ void write_block(std::ostringstream& deck, const std::vector<Case>& group, const
     deck << fmt::format("dump pairs all local {} pairs_{}.dump c_pair_atoms[1] c_pair_atoms[2] c_pair_force[1] "
                         "c_pair_force[2] c_pair_force[3] c_pair_force[4]\n",
                         settles ? every : first.record_every, b);
-    deck << "dump_modify pairs format float %.12g\n";
+    deck << "dump_modify pairs format float %.17g\n";
   }
   if (settles) {
     // [stop]: no check before min_time (the cloud starts at rest); then fix halt at the first check
