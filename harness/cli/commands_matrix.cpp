@@ -20,6 +20,7 @@
 #include "harness/compare/recorded.h"
 #include "harness/report/report.h"
 #include "harness/report/report_data.h"
+#include "harness/report/parameters.h"
 #include "harness/report/results_io.h"
 #include "harness/scenario/scenario.h"
 #include "harness/compare/solver_paths.h"
@@ -105,6 +106,7 @@ struct MatrixRun {
   std::vector<PairwiseEntry> pairwise;
   std::vector<std::string> warnings;
   RunInfo info;
+  std::vector<RecordedGiven> recorded;  // the recorded codes' runs, for what they were given
 };
 
 // Loads every scenario (all are validated before anything runs) and runs the matrix. Returns
@@ -160,6 +162,7 @@ int run_matrix_command(const MatrixCommandOptions& options, const std::string& k
       try {
         const std::vector<Row> recorded = recorded_rows(code, out.scenarios, out.matrix);
         out.rows.insert(out.rows.end(), recorded.begin(), recorded.end());
+        out.recorded.push_back({code.name, code.recorded(out.scenarios)});
       } catch (const std::exception& e) {
         std::cerr << code.name << ": " << e.what() << "\n";
         return kExitBadInput;
@@ -181,8 +184,11 @@ void write_report_folder(const MatrixRun& run, const std::string& dir, const std
   double solver_seconds = 0.0;
   for (const CodeInfo& c : run.info.codes)
     if (c.code == "solver") solver_seconds = c.wall_seconds;
+  const std::vector<ParameterEntry> given = collect_parameters(run.scenarios, run.matrix, run.recorded);
+  std::filesystem::create_directories(dir);
+  write_parameters_json(given, dir);
   write_tables(run.rows, dir, header(title, solver_seconds, run.warnings) + "\n" + timing +
-                                  pairwise_markdown(run.pairwise));
+                                  pairwise_markdown(run.pairwise) + parameters_markdown(given));
   write_run_json(run.info, run.rows, dir);
   write_report_data(run.scenarios, run.matrix, dir);
   std::cout << timing;
@@ -274,7 +280,9 @@ int run_command(const RunCommandOptions& options) {
   const std::vector<Row> rows = compare_with_analytic(scenario, solver);
   const std::vector<std::string> warnings = warnings_of(results);
   for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
-  write_tables(rows, out_dir, header("demcheck run " + file, seconds, warnings));
+  const std::vector<ParameterEntry> given = collect_parameters({scenario}, {{solver}});
+  write_tables(rows, out_dir, header("demcheck run " + file, seconds, warnings) + parameters_markdown(given));
+  write_parameters_json(given, out_dir);
   std::cout << fmt::format("{}: {} cases in {:.2f} s, {} rows -> {}\n", file, results.size(), seconds, rows.size(),
                            out_dir);
   print_summary(rows, std::cout);

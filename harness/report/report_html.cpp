@@ -16,6 +16,7 @@
 
 #include "demcheck/core/file_io.h"
 #include "harness/report/report.h"
+#include "harness/report/parameters.h"
 
 namespace demcheck {
 
@@ -41,6 +42,7 @@ th{background:#f0f0f0}
 tr.s-pass td{background:#edf8ea}tr.s-fail td{background:#fbdcda}
 tr.s-failed td{background:#f5b9b4;font-weight:600}
 tr.s-expected_divergence td{background:#fff3d1}tr.s-unavailable td{color:#666;background:#f4f4f4}
+td.differs{background:#fff3d1}
 .warn{background:#fff3d1;border-left:4px solid #d9a200;padding:.35em .8em;margin:.5em 0}
 .bad{background:#fbdcda;border-left:4px solid #c62828;padding:.35em .8em;margin:.5em 0}
 .run{color:#444}
@@ -329,6 +331,13 @@ void write_index_html(const std::vector<Row>& rows, const RunInfo& info, const P
   out += summary(rows, info, plots, manifest, tests, per_test);
   for (std::size_t k = 0; k < tests.size(); ++k)
     out += test_section(k + 1, tests[k], by_test[tests[k]], manifest, plots);
+
+  // What each code was given (DIR/parameters.json, when the run wrote one).
+  try {
+    out += parameters_html(read_parameters_json(dir));
+  } catch (const std::exception& e) {
+    out += "<p class=\"warn\">parameters.json: " + escape_markup(e.what()) + "</p>\n";
+  }
 
   // Pictures of tests without rows (data kept for a test that produced none): still shown.
   std::string others;

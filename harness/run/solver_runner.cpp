@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "harness/run/solver_runner.h"
+#include "demcheck/parameterisation/parameterisation.h"
 #include "demcheck/solver/particles.h"
 #include "demcheck/solver/system.h"
 
@@ -79,6 +80,54 @@ Frame record(const solver::ParticleSystem& system, double launch_time) {
   add_contacts(f, system.contacts());
   return f;
 }
+
+// The restitution the pair's normal spring and dashpot imply (given.h's e_n; the inversions are the
+// parameterisation's, applied to the solver's own k_n and g_n).
+double implied_restitution(NormalModel model, const solver::PairLaw& pair) {
+  const double k = pair.law.normal.stiffness, g = pair.law.normal.damping, m = pair.properties.mass_eff;
+  switch (model) {
+    case NormalModel::hooke: return parameterisation::hooke_restitution(m, k, g);
+    case NormalModel::hertz: return parameterisation::hertz_restitution(m, k, g);
+    case NormalModel::flores: return parameterisation::flores_restitution(k, g);
+  }
+  return std::nan("");
+}
+
+}  // namespace
+
+std::vector<GivenParameter> solver_given(const Case& c) {
+  std::vector<GivenParameter> given;
+  std::vector<solver::Body> bodies;
+  for (const BodySpec& spec : c.bodies) bodies.push_back(to_solver_body(spec, c));
+  const solver::Settings settings = to_solver_settings(c);
+  const bool hooke = c.model == NormalModel::hooke;
+  const std::string stiffness_unit = hooke ? "N/m" : "N/m^1.5";
+  const std::string damping_unit =
+      hooke ? "N s/m" : (c.model == NormalModel::flores ? "N/m^1.5" : "N s/m^1.25");
+  for (const ContactType& type : contact_types(c)) {
+    const solver::PairLaw pair = solver::make_pair_law(bodies[type.i], bodies[type.j], settings);
+    const solver::PairCoefficients& mixed = pair.coefficients;
+    auto add = [&](const std::string& name, const std::string& keyword, double value, const std::string& unit,
+                   double normalised) {
+      given.push_back({type.name, name, keyword, value, unit, normalised, given_definition(name, c.model)});
+    };
+    auto same = [&](const std::string& name, const std::string& keyword, double value, const std::string& unit) {
+      add(name, keyword, value, unit, value);
+    };
+    same("k_n", "NormalParameters::stiffness", pair.law.normal.stiffness, stiffness_unit);
+    same("g_n", "NormalParameters::damping", pair.law.normal.damping, damping_unit);
+    add("e_n", "PairCoefficients::restitution", mixed.restitution, "-", implied_restitution(c.model, pair));
+    same("k_t", "TangentialParameters::stiffness", pair.law.tangential.stiffness, stiffness_unit);
+    same("g_t", "TangentialParameters::damping", pair.law.tangential.damping, hooke ? "N s/m" : "N s/m^1.25");
+    same("mu_s", "PairCoefficients::friction", mixed.friction, "-");
+    if (mixed.rolling_friction > 0.0) same("mu_r", "PairCoefficients::rolling_friction", mixed.rolling_friction, "-");
+    if (mixed.spinning_friction > 0.0)
+      same("mu_t", "PairCoefficients::spinning_friction", mixed.spinning_friction, "-");
+  }
+  return given;
+}
+
+namespace {
 
 // The fastest approach a case can have (physics.md eq. (61a)): the largest relative speed of two
 // bodies' surface points at the launch, |v_i - v_j| + |w_i| r_i + |w_j| r_j, plus what gravity can add
@@ -156,6 +205,11 @@ RunOutput run_solver(const Case& c) {
 
 RunOutput run_solver(const Case& c, SolverPath path, int threads) {
   RunOutput out;
+  try {
+    out.given = solver_given(c);
+  } catch (const std::exception&) {
+    // a pairing the solver refuses: the run below fails with the reason
+  }
   std::vector<solver::Body> bodies;
   const bool settle = c.settle_time > 0.0;
   for (const BodySpec& spec : c.bodies) {

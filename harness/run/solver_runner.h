@@ -20,6 +20,10 @@ RunOutput run_solver(const Case& c);
 enum class SolverPath { two_body, many_body };
 RunOutput run_solver(const Case& c, SolverPath path, int threads = 1);
 
+// What the solver is given for each contact type of `c` (given.h): its own pair laws
+// (solver::make_pair_law), the common definitions being the solver's. Throws what make_pair_law throws.
+std::vector<GivenParameter> solver_given(const Case& c);
+
 // Time-step check of physics.md sec. 6.3: dt must not exceed t_c/15 of the stiffest contact.
 constexpr double kStepsPerContactTime = 15.0;
 

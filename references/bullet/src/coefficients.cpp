@@ -70,6 +70,33 @@ PairCoefficients pair_coefficients(const Case& c, int a, int b) {
   return p;
 }
 
+std::vector<GivenParameter> given_parameters(const Case& c) {
+  std::vector<GivenParameter> given;
+  for (const ContactType& type : contact_types(c)) {
+    const int i = static_cast<int>(type.i), j = static_cast<int>(type.j);
+    const PairCoefficients p = pair_coefficients(c, i, j);
+    auto add = [&](const std::string& name, const std::string& keyword, double value, const std::string& unit,
+                   double normalised) {
+      given.push_back({type.name, name, keyword, value, unit, normalised, given_definition(name, c.model)});
+    };
+    // A rigid contact: no stiffness, no dashpot; the restitution is Bullet's own.
+    add("e_n", "btManifoldPoint::m_combinedRestitution", p.restitution, "-", p.restitution);
+    add("mu_s", "btManifoldPoint::m_combinedFriction", p.friction, "-", p.friction);
+    const BodySpec& bi = c.bodies[type.i];
+    const BodySpec& bj = c.bodies[type.j];
+    if (p.rolling_length > 0.0)
+      add("mu_r", "btManifoldPoint::m_combinedRollingFriction", p.rolling_length, "m",
+          p.rolling_length / std::min(lever_radius(bi), lever_radius(bj)));
+    if (p.spinning_length > 0.0 && is_plate(bj)) {
+      const double overlap = static_overlap_on_plate(c, i, j);
+      const double contact_radius = std::sqrt(std::max(0.0, 2.0 * bi.radius * overlap - overlap * overlap));
+      add("mu_t", "btManifoldPoint::m_combinedSpinningFriction", p.spinning_length, "m",
+          p.spinning_length / contact_radius);
+    }
+  }
+  return given;
+}
+
 std::string unavailable_reason(const Case& c) {
   if (c.container)  // a many-body bed (its kind declares it)
     return "a settling bed is not mapped to Bullet: the adapter steps its rigid world at the DEM time step, and "

@@ -21,6 +21,7 @@ RunOutput run_case(const Case& c) {
     out.log = reason;
     return out;
   }
+  out.given = given_parameters(c);
   try {
     CaseWorld world(c);
     // Gravity switched on later (Case::gravity_start, counted from the launch) is off until then.

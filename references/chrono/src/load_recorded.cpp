@@ -9,6 +9,7 @@
 #include "csv_table.h"
 #include "demcheck/chrono/chrono.h"
 #include "metrics.h"
+#include "demcheck/core/given.h"
 #include "recorded_run.h"
 #include "recorded_tests.h"
 
@@ -105,6 +106,26 @@ void flag_repeated_modes(const CsvTable& table, const RecordedTest& test, std::v
   }
 }
 
+// The recorded coefficients of the run, for the contact of the moving body with the plate of our
+// case (Chrono's material composition is the minimum, physics.md eq. (11), as ours: the recorded
+// values are the pair's). Chrono's stiffness and dashpots are its own, from E, nu and e: not recorded.
+std::vector<GivenParameter> recorded_given(const RecordedSettings& r, const Case& c) {
+  std::vector<GivenParameter> given;
+  if (!r.plate) return given;
+  for (const ContactType& type : contact_types(c)) {
+    if (c.bodies[type.j].shape != Shape::plate) continue;
+    auto add = [&](const std::string& name, const std::string& keyword, double value) {
+      if (!std::isnan(value)) given.push_back({type.name, name, keyword, value, "-", value, given_definition(name, c.model)});
+    };
+    add("e_n", "ChContactMaterialSMC restitution (recorded)", r.restitution);
+    add("mu_s", "ChContactMaterialSMC sliding friction (recorded)", r.friction);
+    if (r.rolling_friction > 0.0) add("mu_r", "ChContactMaterialSMC rolling friction (recorded)", r.rolling_friction);
+    if (r.spinning_friction > 0.0) add("mu_t", "ChContactMaterialSMC spinning friction (recorded)", r.spinning_friction);
+    break;
+  }
+  return given;
+}
+
 void read_file(const std::string& path, const std::vector<Scenario>& scenarios, std::vector<RecordedCase>& out) {
   const CsvTable table = read_csv(path);
   const std::string& id = table.header.front();
@@ -131,6 +152,7 @@ void read_file(const std::string& path, const std::vector<Scenario>& scenarios, 
       rc.parameter_mismatches.push_back(fmt::format("no matching case of ours: no {} case {} for model {}", rc.test,
                                                     rc.case_label, rc.model));
     } else {
+      rc.given = recorded_given(run.settings, *c);
       bool defining = false;
       rc.parameter_mismatches = compare_parameters(run.settings, *c, defining);
       rc.matched = !defining;

@@ -248,6 +248,17 @@ std::string unavailable_reason(const Case& c) {
   return "";
 }
 
+std::vector<GivenParameter> given_parameters(const Case& c, Mapping mapping) {
+  std::vector<GivenParameter> given;
+  for (const ContactType& type : contact_types(c)) {
+    const BodySpec& j = c.bodies[type.j];
+    const std::vector<GivenParameter> pair =
+        detail::given_parameters(c, c.bodies[type.i], j, j.shape == Shape::plate, mapping, type.name);
+    given.insert(given.end(), pair.begin(), pair.end());
+  }
+  return given;
+}
+
 std::vector<std::size_t> block_of_cases(const std::vector<Case>& group, Mapping mapping) {
   return detail::block_of_cases(detail::make_layout(group, mapping), group.size());
 }

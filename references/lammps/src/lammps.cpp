@@ -80,6 +80,8 @@ std::vector<RunOutput> run_group(const std::vector<Case>& group, const Reference
   for (const Case& c : runnable)
     if (!same_run_settings(c, runnable.front()))
       return fail_all("the cases of one group differ in dt, duration, settle_time, gravity_start or record_every");
+  // What the deck below gives LAMMPS, whatever becomes of the run.
+  for (std::size_t n = 0; n < runnable.size(); ++n) out[runnable_index[n]].given = given_parameters(runnable[n], mapping);
 
   const fs::path dir = context.work_dir;
   std::error_code ec;

@@ -15,8 +15,10 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "demcheck/core/case.h"
+#include "demcheck/core/given.h"
 #include "demcheck/lammps/lammps.h"
 
 namespace demcheck::lammps::detail {
@@ -41,9 +43,37 @@ struct ContactSide {
   bool plate = false;
 };
 
+// The numbers of one contact's coefficient text, as written (contact_coefficients formats them).
+struct DeckCoefficients {
+  NormalModel model = NormalModel::hooke;
+  bool material = false;           // hertz/material E e nu (naive): LAMMPS derives kn, kt itself
+  double kn = 0.0;                 // hooke k_n [N/m] | hertz kn [N/m^2] (F = kn a delta, a = sqrt(R delta))
+  double damping = 0.0;            // hooke g_n [N s/m] | the tsuji argument x (alpha = tsuji_polynomial(x))
+  double kt = 0.0;                 // linear_history k_t [N/m] | mindlin k_t [N/m^2] (F_t = kt a delta_t)
+  double xgammat = 1.0;            // g_t = xgammat times the normal damping prefactor
+  double mu = 0.0;                 // the Coulomb friction coefficient
+  double young = 0.0, restitution = 0.0, poisson = 0.0;  // hertz/material
+  bool rolling = false;
+  double rolling_k = 0.0, rolling_g = 0.0, rolling_mu = 0.0;  // rolling sds (mu_roll: torque R_eff mu_roll |F_n|)
+  bool twisting = false, marshall = false;
+  double twisting_k = 0.0, twisting_g = 0.0, twisting_mu = 0.0;  // twisting sds (mu_tw a length [m])
+  bool limit_damping = false;
+};
+DeckCoefficients deck_coefficients(const Case& c, const BodySpec& body_i, const BodySpec& other, bool other_is_plate,
+                                   Mapping mapping);
+
 // The coefficient text after `pair_coeff I J` or `wall/gran granular` for body i against `other`.
 std::string contact_coefficients(const Case& c, const BodySpec& body_i, const BodySpec& other, bool other_is_plate,
                                  Mapping mapping);
+
+// What these coefficients give LAMMPS (29 Sep 2021) for the contact `contact`, each parameter
+// under its keyword and normalised to the common definitions of given.h, with LAMMPS's own
+// derivations (docs/references/lammps.md, "What LAMMPS is given"): F = kn a delta with
+// a = sqrt(R delta), so K = kn sqrt(R); tsuji damping alpha sqrt(M kn a), so g_n = alpha sqrt(M K);
+// hertz/material kn = 4/3 E / (2 (1 - nu^2)) between two atoms, 4/3 E / (2 (1 - nu)) on a wall;
+// mindlin NULL k_t = 8 G* (two atoms, G* = E / (4 (2 - nu)(1 + nu))), E/4 (2 - nu)(1 + nu) on a wall.
+std::vector<GivenParameter> given_parameters(const Case& c, const BodySpec& body_i, const BodySpec& other,
+                                             bool other_is_plate, Mapping mapping, const std::string& contact);
 
 // The flat-plate contact radius sqrt(2 r d - d^2) at the static overlap under the body's weight
 // (physics.md sec. 5.3 and 7.7): the twisting sds limit mu_tw = mu_t r_c is a constant length in LAMMPS.

@@ -168,4 +168,24 @@ Pair pair_of(const Case& c, const BodySpec& i, const BodySpec& j) {
   return p;
 }
 
+namespace {
+// e from the damping ratio of a linear oscillator (physics.md eq. (16)).
+double restitution_of_ratio(double ratio) {
+  if (!(ratio < 1.0)) return 0.0;
+  return std::exp(-pi * ratio / std::sqrt(1.0 - ratio * ratio));
+}
+}  // namespace
+
+double hooke_restitution(double effective_mass, double normal_stiffness, double normal_damping) {
+  return restitution_of_ratio(normal_damping / std::sqrt(4.0 * effective_mass * normal_stiffness));
+}
+
+double hertz_restitution(double effective_mass, double normal_stiffness, double normal_damping) {
+  return restitution_of_ratio(normal_damping / std::sqrt(5.0 * effective_mass * normal_stiffness));
+}
+
+double flores_restitution(double normal_stiffness, double damping_factor) {
+  return 1.0 / (1.0 + 5.0 * damping_factor / (8.0 * normal_stiffness));
+}
+
 }  // namespace demcheck::parameterisation

@@ -50,6 +50,7 @@ std::vector<RunOutput> run_group(const std::vector<Case>& group, const Reference
       out[k].log = maps[k].reason;
     } else {
       out[k].warnings = maps[k].warnings;
+      out[k].given = given_parameters(group[k]);
       any = true;
     }
   }
@@ -60,6 +61,7 @@ std::vector<RunOutput> run_group(const std::vector<Case>& group, const Reference
       if (maps[k].available) {
         out[k].status = status;
         out[k].log = log;
+        if (status == "unavailable") out[k].given.clear();  // never given to YADE
       }
     return out;
   };

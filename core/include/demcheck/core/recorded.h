@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "demcheck/core/given.h"
+
 namespace demcheck {
 
 struct RecordedCase {
@@ -17,6 +19,9 @@ struct RecordedCase {
   std::map<std::string, std::string> notes;    // metric -> explanation (a documented defect, a conversion)
   std::vector<std::string> parameter_mismatches;  // where the recorded run differs from our Case
   std::string source;        // "t3_mc.csv:12": the file and line the values came from
+  // What the recorded run was given, from its recorded settings (given.h), for the contact of our
+  // nearest case; empty without one.
+  std::vector<GivenParameter> given;
   // The recorded run is the case `case_label` of ours: no parameter that defines the scenario
   // differs (a mode of the recorded code, named by `variant`, may). Only then is it graded against
   // that case's closed form and compared with the solver; otherwise its values are reported.

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "demcheck/core/given.h"
 #include "demcheck/core/trajectory.h"
 
 namespace demcheck {
@@ -14,6 +15,9 @@ struct RunOutput {
   std::string status = "ok";          // "ok" | "unavailable" | "failed" (then `log` says why)
   std::string log;                    // the reason, or the paths of the kept log and input
   double wall_seconds = 0.0;          // this case's share of its process's wall time
+  // What the code was given for each contact type of the case (given.h): the solver's pair laws, a
+  // reference's numbers as it wrote them into its input. Empty when the case never reached the code.
+  std::vector<GivenParameter> given;
 };
 
 }  // namespace demcheck

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "demcheck/core/case.h"
+#include "demcheck/core/given.h"
 #include "demcheck/core/reference.h"
 #include "demcheck/core/run_output.h"
 
@@ -34,6 +35,10 @@ PairCoefficients pair_coefficients(const Case& c, int a, int b);
 // (physics.md eqs. (63)-(64): Hooke d = F/k_n, Hertz and Flores d = (F/k_n)^(2/3)); r_c = sqrt(2 r d - d^2) (physics.md eq. (54)).
 // Bullet has no overlap: this is only used to turn mu_t into the length Bullet expects.
 double static_overlap_on_plate(const Case& c, int body, int plate);
+
+// What Bullet is given for each contact type of `c` (given.h): the combined restitution and friction,
+// and the rolling and spinning lengths normalised by the lever r_i and by r_c of the static overlap.
+std::vector<GivenParameter> given_parameters(const Case& c);
 
 // Why Bullet cannot express the case, or "" if it can.
 std::string unavailable_reason(const Case& c);

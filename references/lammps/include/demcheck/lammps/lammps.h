@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "demcheck/core/case.h"
+#include "demcheck/core/given.h"
 #include "demcheck/core/reference.h"
 #include "demcheck/core/trajectory.h"
 
@@ -62,6 +63,12 @@ struct AtomRef {
 // record_every). Cases run in blocks (one simulation each, `clear` between them); block b writes
 // atoms_<b>.dump (per atom) and, if a case of it has two spheres, pairs_<b>.dump.
 std::string make_deck(const std::vector<Case>& group, Mapping mapping);
+
+// What the deck gives LAMMPS for each contact type of a runnable case (given.h): the numbers of its
+// pair_coeff and wall/gran lines, normalised with LAMMPS's own derivations (docs/references/lammps.md).
+// A settling bed's walls carry the coefficients of its bead of smallest moment of inertia; for the
+// Hertz bed they equal every bead's but for the rolling spring, which is not listed.
+std::vector<GivenParameter> given_parameters(const Case& c, Mapping mapping);
 
 // One frame of `dump custom` with the columns the deck asks for.
 struct AtomRow {

@@ -66,6 +66,16 @@ double mindlin_stiffness(double effective_shear, double effective_radius);
 // Mindlin: g_t = factor(e) sqrt(M k_t), applied as g_t delta^(1/4) v_t.
 double mindlin_damping(double effective_mass, double tangential_stiffness, double restitution);
 
+// ---- The restitution a normal law implies (the audit's common measure of normal damping) ----
+// Hooke (physics.md eq. (16)): e = exp(-pi xi / sqrt(1 - xi^2)), xi = g_n / sqrt(4 M k_n); 0 for xi >= 1.
+double hooke_restitution(double effective_mass, double normal_stiffness, double normal_damping);
+// Hertz: the e whose g_n of eqs. (18)-(19) is `normal_damping`: beta = g_n / sqrt(5 M K)
+// (h(e) sqrt(3/2) = 2 sqrt(5/6) sqrt(3/2) beta = sqrt(5) beta), ln e = -pi beta / sqrt(1 - beta^2);
+// 0 for beta >= 1.
+double hertz_restitution(double effective_mass, double normal_stiffness, double normal_damping);
+// Flores: the e of eq. (21) whose factor 8/5 K (1 - e)/e is `damping_factor`: e = 1 / (1 + 5 f / (8 K)).
+double flores_restitution(double normal_stiffness, double damping_factor);
+
 // The pair's contact stiffness values that fix a static overlap.
 struct PairStiffness {
   double effective_young = 0.0;          // E* [Pa]

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "demcheck/core/case.h"
+#include "demcheck/core/given.h"
 #include "demcheck/core/reference.h"
 #include "demcheck/core/trajectory.h"
 
@@ -25,6 +26,10 @@ struct CaseMapping {
 };
 
 CaseMapping map_case(const Case& c);
+
+// What the script gives YADE for each contact type of `c` (given.h; empty when YADE cannot run it):
+// the numbers map_case writes, normalised with YADE's own derivations (src/given.cpp).
+std::vector<GivenParameter> given_parameters(const Case& c);
 
 // The script for a group: the mapped cases (unavailable ones are left out), batched into as few
 // scenes as possible (cases far apart in one scene), then the fixed driver. Writes trajectories.bin.
