@@ -47,7 +47,8 @@ std::string given_definition(std::string_view name, NormalModel model) {
   }
   if (name == "e_n")
     return "-: the restitution the normal spring and dashpot imply (Hooke physics.md eq. (16); Hertz the e that "
-           "eqs. (18)-(19) map to g_n; Flores the e of eq. (21)); a rigid code's own restitution";
+           "eqs. (18)-(19) map to g_n, eq. (19a); Flores the e of eq. (21)); a code given e itself: that e, below eps "
+           "counted as eps (eq. (23))";
   if (name == "k_t")
     return h ? "N/m: F_t = -k_t delta_t (physics.md eq. (28))"
              : "N/m^1.5: F_t = -k_t delta^(1/2) delta_t, k_t = 8 G* sqrt(R) (physics.md eq. (29))";

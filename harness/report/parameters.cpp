@@ -50,7 +50,7 @@ struct TableRow {
 struct Difference {
   std::string code, contact, name;
   int differing = 0, compared = 0;
-  double largest = 0.0;      // signed (value - solver) / |solver| of the largest |difference|
+  double largest = 0.0;      // the signed relative difference (value - solver) / |solver| of largest size
   double value = 0.0, solver = 0.0;
   std::string at_case;
 };
@@ -135,11 +135,12 @@ std::vector<Table> build_tables(const std::vector<ParameterEntry>& entries) {
             ++d.compared;
             if (!differs_from_solver(cp->normalised, sp->normalised)) continue;
             ++d.differing;
-            const double abs = std::abs(cp->normalised - sp->normalised);
-            if (abs > largest_abs) {
-              largest_abs = abs;
-              d.largest = sp->normalised == 0.0 ? std::numeric_limits<double>::infinity() * (cp->normalised > 0 ? 1 : -1)
-                                                : (cp->normalised - sp->normalised) / std::abs(sp->normalised);
+            const double relative = sp->normalised == 0.0
+                                        ? std::numeric_limits<double>::infinity() * (cp->normalised > 0 ? 1 : -1)
+                                        : (cp->normalised - sp->normalised) / std::abs(sp->normalised);
+            if (std::abs(relative) > largest_abs) {
+              largest_abs = std::abs(relative);
+              d.largest = relative;
               d.value = cp->normalised;
               d.solver = sp->normalised;
               d.at_case = c;
@@ -167,6 +168,16 @@ std::string difference_text(const Difference& d) {
   const std::string where = d.differing == d.compared ? fmt::format("every case ({})", d.compared)
                                                       : fmt::format("{} of {} cases", d.differing, d.compared);
   return fmt::format("{} {} {} is {} in {}, largest at {}", d.code, d.contact, d.name, size, where, d.at_case);
+}
+
+// A Markdown table cell: '|' escaped.
+std::string md_cell(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    if (ch == '|') out += '\\';
+    out += ch;
+  }
+  return out;
 }
 
 std::string keyword_text(const Cell& cell) {
@@ -260,9 +271,9 @@ std::string parameters_markdown(const std::vector<ParameterEntry>& entries) {
     for (std::size_t k = 0; k < t.codes.size(); ++k) md += "---|";
     md += "---|\n";
     for (const TableRow& r : t.rows) {
-      md += "| " + r.contact + " | " + r.name + " |";
+      md += "| " + md_cell(r.contact) + " | " + r.name + " |";
       for (const Cell& c : r.cells) md += " " + cell_text(c) + " |";
-      md += " " + r.definition + " |\n";
+      md += " " + md_cell(r.definition) + " |\n";
     }
     md += "\n";
     if (t.differences.empty()) md += "No code differs from the solver in any case of this scenario.\n\n";

@@ -86,7 +86,7 @@ TEST(GivenMark, MoreThanOnePartPerMillionFromTheSolver) {
 std::vector<ParameterEntry> entries() {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto k_n = [](double normalised, double value) {
-    return GivenParameter{"ball-plate", "k_n", "kn", value, "N/m^2", normalised, "N/m^1.5: K"};
+    return GivenParameter{"ball-plate", "k_n", "kn", value, "N/m^2", normalised, "N/m^1.5: |F| = K"};
   };
   std::vector<ParameterEntry> e;
   for (const std::string c : {"v0=1", "v0=2"}) {
@@ -122,6 +122,7 @@ TEST(ParametersTable, MarksTheCodeThatDiffersAndGivesTheSizeOverTheSweep) {
             std::string::npos)
       << md;
   EXPECT_EQ(md.find("lammps ball-plate"), std::string::npos) << "the standard mapping does not differ";
+  EXPECT_NE(md.find("| N/m^1.5: \\|F\\| = K |"), std::string::npos) << "a '|' in a cell is escaped";
   const std::string html = parameters_html(entries());
   EXPECT_NE(html.find("class=\"differs\""), std::string::npos);
   EXPECT_NE(html.find("title=\"kn = 141.4 N/m^2\""), std::string::npos) << html;

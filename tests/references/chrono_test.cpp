@@ -3,6 +3,10 @@
 // against a golden dump (tests/data/chrono/recorded.txt; DEMCHECK_REGENERATE_GOLDEN=1 rewrites it).
 #include <gtest/gtest.h>
 
+#include <limits>
+
+#include <map>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -155,6 +159,21 @@ TEST(ChronoRecorded, RollingAndSpinning) {
   EXPECT_TRUE(note_contains(spin, "spin_torque_mean", "100 m thick plate"));
   EXPECT_TRUE(any_contains(spin.parameter_mismatches, "40 x 100 x 40 m box"));
   EXPECT_EQ(find("spinning", "w0=1", "hertz", "mc/MultiStep/plate 1 m").values.at("spin_stop_time"), 2.1468);
+}
+
+TEST(ChronoRecorded, WhatTheRecordedRunWasGiven) {
+  // t6_mc.csv: e_in 0, mu_r 0.2; the README's mu = 0.3 of test 6. e = 0 counts as eps (physics.md eq. (23)).
+  const RecordedCase& roll = find("rolling", "v0=1", "hooke", "mc/OneStep");
+  std::map<std::string, GivenParameter> given;
+  for (const GivenParameter& p : roll.given) {
+    EXPECT_EQ(p.contact, "ball-plate");
+    given[p.name] = p;
+  }
+  ASSERT_EQ(given.size(), 3u) << "e_n, mu_s, mu_r: no stiffness or dashpot is recorded";
+  EXPECT_EQ(given.at("e_n").value, 0.0);
+  EXPECT_EQ(given.at("e_n").normalised, std::numeric_limits<double>::epsilon());
+  EXPECT_EQ(given.at("mu_s").normalised, 0.3);
+  EXPECT_EQ(given.at("mu_r").normalised, 0.2);
 }
 
 TEST(ChronoRecorded, CohesionLabelsFromBothScenarioFiles) {

@@ -150,8 +150,12 @@ TEST(YadeGiven, MindlinWallAndViscElPair) {
   expect_hand(get(mindlin, "ball-plate", "k_n").normalised, kHertzStiffnessPlate);
   // 2 sqrt(4 R) G / (2 - nu), G = E / (2 (1 + nu)): 2 * 2 sqrt(0.5) * 192307.6923 / 1.7 = 8 G* sqrt(R)
   expect_hand(get(mindlin, "ball-plate", "k_t").normalised, 8.0 * kEffectiveShear * kRootRadiusPlate);
-  EXPECT_EQ(get(mindlin, "ball-plate", "e_n").normalised, 0.5);
-  EXPECT_TRUE(std::isnan(get(mindlin, "ball-plate", "g_n").normalised));  // YADE derives it from en
+  EXPECT_NEAR(get(mindlin, "ball-plate", "e_n").normalised, 0.5, 1e-12);
+  // YADE's cn = h(en) sqrt(2 E* sqrt(R) M) delta^(1/4) is eq. (19): h(0.5) sqrt(3/2 M K) with M = 1 kg
+  const double g_n = kHertzDampingFactor * std::sqrt(1.5 * kHertzStiffnessPlate);
+  expect_hand(get(mindlin, "ball-plate", "g_n").normalised, g_n);
+  // cs = cn, where eq. (30) has h(e) sqrt(M k_t)
+  expect_hand(get(mindlin, "ball-plate", "g_t").normalised, g_n);
 
   const std::vector<GivenParameter> viscel = yade::given_parameters(pair_case(NormalModel::hooke, 0.5));
   EXPECT_EQ(get(viscel, "a-b", "k_n").code_keyword, "ViscElMat kn (of a)");

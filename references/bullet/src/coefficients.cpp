@@ -79,8 +79,10 @@ std::vector<GivenParameter> given_parameters(const Case& c) {
                    double normalised) {
       given.push_back({type.name, name, keyword, value, unit, normalised, given_definition(name, c.model)});
     };
-    // A rigid contact: no stiffness, no dashpot; the restitution is Bullet's own.
-    add("e_n", "btManifoldPoint::m_combinedRestitution", p.restitution, "-", p.restitution);
+    // A rigid contact: no stiffness, no dashpot; the restitution is Bullet's own, below eps counted as
+    // eps as the common definition does (physics.md eq. (23)), so that e = 0 reads as the solver's e = 0.
+    add("e_n", "btManifoldPoint::m_combinedRestitution", p.restitution, "-",
+        std::max(p.restitution, std::numeric_limits<double>::epsilon()));
     add("mu_s", "btManifoldPoint::m_combinedFriction", p.friction, "-", p.friction);
     const BodySpec& bi = c.bodies[type.i];
     const BodySpec& bj = c.bodies[type.j];

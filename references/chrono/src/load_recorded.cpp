@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -117,7 +118,10 @@ std::vector<GivenParameter> recorded_given(const RecordedSettings& r, const Case
     auto add = [&](const std::string& name, const std::string& keyword, double value) {
       if (!std::isnan(value)) given.push_back({type.name, name, keyword, value, "-", value, given_definition(name, c.model)});
     };
+    // Chrono's dashpots take ln(max(e, eps)) (physics.md eq. (23)): e = 0 is e = eps
     add("e_n", "ChContactMaterialSMC restitution (recorded)", r.restitution);
+    if (!given.empty() && given.back().name == "e_n")
+      given.back().normalised = std::max(given.back().normalised, std::numeric_limits<double>::epsilon());
     add("mu_s", "ChContactMaterialSMC sliding friction (recorded)", r.friction);
     if (r.rolling_friction > 0.0) add("mu_r", "ChContactMaterialSMC rolling friction (recorded)", r.rolling_friction);
     if (r.spinning_friction > 0.0) add("mu_t", "ChContactMaterialSMC spinning friction (recorded)", r.spinning_friction);

@@ -1,7 +1,8 @@
 // What a YADE script gives YADE for each contact type of a case (given.h), read from the numbers
 // map_case writes into the script, with YADE's own derivations (docs/references/yade.md, "What YADE
 // is given"): Hertz-Mindlin K = 4/3 E* sqrt(R) (a hertzian wall: R = r) and k_t = 2 sqrt(4 R) G / (2 - nu)
-// with G and nu the means of the two materials' (Ip2_FrictMat_FrictMat_MindlinPhys); ViscEl's
+// with G and nu the means of the two materials' (Ip2_FrictMat_FrictMat_MindlinPhys), the dashpot
+// h(en) sqrt(2 E* sqrt(R) M) delta^(1/4) in both directions (cs = cn); ViscEl's
 // per-material kn, cn, ks, cs combined in series (1/k = 1/k_1 + 1/k_2, a zero left out); CohFrict's
 // kn = young 2 r on a facet, ks = poisson kn, no dashpot.
 #include <algorithm>
@@ -14,8 +15,6 @@
 namespace demcheck::yade {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // YADE's series combination of two materials' values; a zero is left out.
 double series(double a, double b) {
@@ -63,10 +62,15 @@ std::vector<GivenParameter> given_parameters(const Case& c) {
       const double shear = (ea / (2.0 * (1.0 + va)) + eb / (2.0 * (1.0 + vb))) / 2.0;
       const double poisson = (va + vb) / 2.0;
       add("k_n", "FrictMat young (of " + bi.name + ")", ea, "Pa", 4.0 / 3.0 * young_eff * std::sqrt(radius));
-      add("g_n", "MindlinPhys en (YADE derives its dashpot)", pair->at("en").get<double>(), "-", kNaN);
-      add("e_n", "MindlinPhys en", pair->at("en").get<double>(), "-", pair->at("en").get<double>());
+      // MindlinPhys alpha = h(en) sqrt(2 E* sqrt(R)) and cn = alpha sqrt(M) delta^(1/4): the coefficient of
+      // delta^(1/4) v_n is h(en) sqrt(2 E* sqrt(R) M), and the shear dashpot cs = cn.
+      const double en = pair->at("en").get<double>();
+      const double k_n = 4.0 / 3.0 * young_eff * std::sqrt(radius);
+      const double g_n = parameterisation::hertz_damping_factor(en) * std::sqrt(2.0 * young_eff * std::sqrt(radius) * mass);
+      add("g_n", "Ip2_FrictMat_FrictMat_MindlinPhys en", en, "-", g_n);
+      add("e_n", "Ip2_FrictMat_FrictMat_MindlinPhys en", en, "-", parameterisation::hertz_restitution(mass, k_n, g_n));
       add("k_t", "FrictMat poisson (of " + bi.name + ")", va, "-", 2.0 * std::sqrt(4.0 * radius) * shear / (2.0 - poisson));
-      add("g_t", "MindlinPhys es (YADE derives its dashpot)", pair->at("en").get<double>(), "-", kNaN);
+      add("g_t", "Ip2_FrictMat_FrictMat_MindlinPhys es (cs = cn)", en, "-", g_n);
       add("mu_s", "FrictMat frictionAngle = atan(mu)", friction, "-", friction);
       if (pair->contains("rolling_limit"))
         add("mu_r", "MindlinPhys maxBendPl", pair->at("rolling_limit").get<double>(), "m",
