@@ -132,6 +132,39 @@ Expectations as_expectations(const Observables& o) {
   return e;
 }
 
+bool applies(const LiteratureValue& v, const std::string& label, const std::string& model) {
+  auto names = [](const std::vector<std::string>& list, const std::string& name) {
+    return list.empty() || std::find(list.begin(), list.end(), name) != list.end();
+  };
+  // Without `cases`, every case but the sweep-level one (whose metrics differ).
+  const bool case_named = v.cases.empty() ? label != kSweepCase : names(v.cases, label);
+  return case_named && names(v.models, model);
+}
+
+// One row per published value that applies to this case and model: the code's value (NaN when it did
+// not measure the metric, which fails) against the published one, the uncertainty as tolerance.
+void add_literature_rows(std::vector<Row>& rows, const Scenario& s, const Case& c, const std::string& label,
+                         const CodeResults& code, const Observables& observed) {
+  for (const LiteratureValue& v : s.literature) {
+    Row row = base_row(s, c, label, code);
+    if (!applies(v, label, row.model)) continue;
+    row.metric = v.metric;
+    auto found = observed.values.find(v.metric);
+    row.value = found != observed.values.end() ? found->second : kNaN;
+    row.expected = v.value;
+    row.reference = "literature";
+    row.tol = v.uncertainty;
+    row.tol_kind = v.relative ? "rel" : "abs";
+    row.note = v.source;
+    append_note(row.note, v.why);
+    if (found == observed.values.end()) append_note(row.note, "this code does not measure " + v.metric);
+    auto n = observed.notes.find(v.metric);
+    if (n != observed.notes.end()) append_note(row.note, n->second);
+    grade(row);
+    rows.push_back(row);
+  }
+}
+
 }  // namespace
 
 std::vector<Row> compare_with_analytic(const Scenario& s, const CodeResults& code) {
@@ -144,6 +177,7 @@ std::vector<Row> compare_with_analytic(const Scenario& s, const CodeResults& cod
     }
     add_rows(rows, s, *r.source, r.source->label, code, r.observables, kinds::predict(*r.source), against,
              r.run.warnings);
+    add_literature_rows(rows, s, *r.source, r.source->label, code, r.observables);
   }
   for (NormalModel model : models_of(s)) {
     const Observables sweep = sweep_observables(code, model);
@@ -152,6 +186,7 @@ std::vector<Row> compare_with_analytic(const Scenario& s, const CodeResults& cod
     for (const Case& c : s.cases)
       if (c.model == model) cases.push_back(c);
     add_rows(rows, s, *first_case_of(s, model), kSweepCase, code, sweep, kinds::predict_sweep(cases), against, {});
+    add_literature_rows(rows, s, *first_case_of(s, model), kSweepCase, code, sweep);
   }
   apply_expected_divergences(s, rows);
   return rows;

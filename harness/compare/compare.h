@@ -13,7 +13,8 @@
 
 namespace demcheck {
 
-// Rows of one code against the closed forms (reference "analytic"), sweep-level metrics included.
+// Rows of one code against the closed forms (reference "analytic"), sweep-level metrics included, and
+// against the scenario's published values (reference "literature", [literature.METRIC]).
 std::vector<Row> compare_with_analytic(const Scenario& s, const CodeResults& code);
 
 // Rows of `code` against `reference` (same cases), graded with the scenario's [cross_tolerances].

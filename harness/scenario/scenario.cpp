@@ -18,9 +18,9 @@ namespace {
 
 using namespace scenario_detail;
 
-constexpr std::array<std::string_view, 14> kTopLevelKeys{
-    "test",  "run",        "gravity",          "materials",            "bodies", "cloud", "stop", "observe",
-    "sweep", "tolerances", "cross_tolerances", "expected_divergences", "notes",  "report"};
+constexpr std::array<std::string_view, 15> kTopLevelKeys{
+    "test",  "run",        "gravity",          "materials",            "bodies", "cloud",  "stop",      "observe",
+    "sweep", "tolerances", "cross_tolerances", "expected_divergences", "notes",  "report", "literature"};
 
 toml::table parse_toml(std::string_view text, const Reader& reader) {
   try {
@@ -92,6 +92,7 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source_na
   std::vector<std::string> labels;
   for (const Case& c : per_value) labels.push_back(c.label);
   scenario.report = read_report(root, labels);
+  scenario.literature = read_literature(root, models, labels, sweep.has_value());
   // Model-major: all sweep values of the first model, then of the next.
   for (NormalModel model : models) {
     for (const Case& base : per_value) {

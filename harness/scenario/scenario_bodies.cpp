@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "demcheck/solver/cohesion_models.h"
 #include "harness/scenario/scenario_parts.h"
@@ -26,7 +27,10 @@ constexpr std::array<std::string_view, 12> kBodyKeys{
     "position", "normal",   "velocity", "angular_velocity", "motion",       "impact"};
 constexpr std::array<std::string_view, 5> kShapeKeys{"radius", "mass", "half_extents", "corner_radius",
                                                      "normal"};
-constexpr std::array<std::string_view, 4> kImpactKeys{"normal_speed", "angle_deg", "normal", "tangent"};
+constexpr std::array<std::string_view, 6> kImpactKeys{"normal_speed", "speed",   "angle_deg",
+                                                     "normal",       "tangent", "partner"};
+// Below this length a direction (the line of centres, a tangent made perpendicular) is degenerate.
+constexpr double kDegenerateLength = 1e-9;
 
 // The keys of a cohesion law's parameters (solver/cohesion_models.h), in the registry's order.
 std::vector<std::string_view> cohesion_keys_of(const solver::CohesionModelEntry& law) {
@@ -106,9 +110,20 @@ Material read_material(const std::string& name, const Section& s) {
   return m;
 }
 
+// An impact written with `speed`: its normal and tangent may come from the partner, so it is read once
+// every body is known (resolve_impact).
+struct PendingImpact {
+  std::size_t body = 0;
+  Section impact;
+};
+
+bool is_speed_form(const Section& s) { return s.has("speed"); }
+
 // velocity = normal_speed * (n + tan(angle) t): the normal component is normal_speed whatever the angle.
 Vec3 read_impact(const Section& s) {
   s.allow_only(kImpactKeys);
+  if (s.has("partner"))
+    s.fail("partner", "not used with normal_speed (normal and tangent are given); remove it, or give speed");
   const double normal_speed = s.number("normal_speed", kPositive);
   const double angle_deg = s.number("angle_deg", kImpactAngleDeg);
   const Vec3 n = s.direction("normal");
@@ -122,7 +137,78 @@ Vec3 read_impact(const Section& s) {
   return normal_speed * (n + std::tan(angle) * t);
 }
 
-void read_motion(const Section& s, BodySpec& b) {
+// The partner of an impact: the body named by `partner`, else the only other body of [bodies].
+std::size_t impact_partner(const Section& s, const std::vector<BodySpec>& bodies, std::size_t self) {
+  std::vector<std::string_view> others;
+  for (std::size_t k = 0; k < bodies.size(); ++k)
+    if (k != self) others.push_back(bodies[k].name);
+  if (!s.has("partner")) {
+    if (others.size() != 1)
+      s.fail_missing("partner", fmt::format("the name of the body it hits (one of {}), or normal",
+                                            others.empty() ? std::string("no other body") : join(others)));
+    for (std::size_t k = 0; k < bodies.size(); ++k)
+      if (k != self) return k;
+  }
+  const std::string name = s.string("partner");
+  for (std::size_t k = 0; k < bodies.size(); ++k)
+    if (k != self && bodies[k].name == name) return k;
+  s.fail("partner", fmt::format("expected the name of another body (one of {}), got \"{}\"{}", join(others), name,
+                                did_you_mean(name, others)));
+}
+
+// The direction of approach towards the partner: into a plate (-its normal), else along the line of
+// centres from the body to the partner's centre.
+Vec3 normal_towards(const Section& s, const BodySpec& body, const BodySpec& partner) {
+  if (partner.shape == Shape::plate) return -partner.normal.normalized();
+  const Vec3 line = partner.position - body.position;
+  if (line.norm() < kDegenerateLength)
+    s.fail("partner", fmt::format("expected a partner whose centre is apart from the body's, got \"{}\" at the same "
+                                  "position {}", partner.name, format_vector(body.position)));
+  return line.normalized();
+}
+
+// The tangent of an impact written with `speed`: `tangent` without its component along n, else the
+// coordinate axis least aligned with n (x, then y, then z on a tie) made perpendicular to n.
+Vec3 tangent_of(const Section& s, const Vec3& n) {
+  Vec3 t;
+  if (s.has("tangent")) {
+    t = s.direction("tangent");
+  } else {
+    t = Vec3::UnitX();
+    for (const Vec3& axis : {Vec3(Vec3::UnitY()), Vec3(Vec3::UnitZ())})
+      if (std::abs(axis.dot(n)) < std::abs(t.dot(n))) t = axis;
+  }
+  const Vec3 perpendicular = t - t.dot(n) * n;
+  if (perpendicular.norm() < kDegenerateLength)
+    s.fail("tangent", fmt::format("expected a direction not parallel to the normal {}, got {}", format_vector(n),
+                                  format_vector(t)));
+  return perpendicular.normalized();
+}
+
+// velocity = speed (cos(angle) n + sin(angle) t): the speed is `speed` whatever the angle.
+Vec3 resolve_impact(const Section& s, const std::vector<BodySpec>& bodies, std::size_t self) {
+  s.allow_only(kImpactKeys);
+  if (s.has("normal_speed"))
+    s.fail("normal_speed", fmt::format("expected either speed (line {}) or normal_speed, not both",
+                                       line_of(*s.find("speed"))));
+  const double speed = s.number("speed", kPositive);
+  const double angle_deg = s.number("angle_deg", kImpactAngleDeg);
+  Vec3 n;
+  if (s.has("normal")) {
+    if (s.has("partner"))
+      s.fail("partner", fmt::format("expected either normal (line {}) or partner, not both",
+                                    line_of(*s.find("normal"))));
+    n = s.direction("normal");
+  } else {
+    n = normal_towards(s, bodies[self], bodies[impact_partner(s, bodies, self)]);
+  }
+  const Vec3 t = tangent_of(s, n);
+  const double angle = angle_deg * std::numbers::pi / 180.0;
+  return speed * (std::cos(angle) * n + std::sin(angle) * t);
+}
+
+// Motion, velocities; an impact written with `speed` is left in `pending` for resolve_impact.
+void read_motion(const Section& s, BodySpec& b, std::optional<Section>& pending) {
   if (b.shape == Shape::plate) {
     b.motion = s.keyword_or("motion", kMotionNames, Motion::fixed);
     if (b.motion != Motion::fixed) {
@@ -140,7 +226,12 @@ void read_motion(const Section& s, BodySpec& b) {
   if (b.motion == Motion::fixed && s.has("impact")) {
     s.fail("impact", "expected no impact for a fixed body (it never moves)");
   }
-  b.velocity = s.has("impact") ? read_impact(s.section("impact")) : s.vec3_or("velocity", Vec3::Zero());
+  b.velocity = s.vec3_or("velocity", Vec3::Zero());
+  if (s.has("impact")) {
+    const Section impact = s.section("impact");
+    if (is_speed_form(impact)) pending = impact;
+    else b.velocity = read_impact(impact);
+  }
   b.angular_velocity = s.vec3_or("angular_velocity", Vec3::Zero());
   // A fixed body never moves: a velocity given to it would be silently dropped.
   const auto require_zero = [&](std::string_view key, const Vec3& v) {
@@ -154,8 +245,8 @@ void read_motion(const Section& s, BodySpec& b) {
   require_zero("angular_velocity", b.angular_velocity);
 }
 
-BodySpec read_body(const std::string& name, const Section& s,
-                   const std::map<std::string, Material>& materials) {
+BodySpec read_body(const std::string& name, const Section& s, const std::map<std::string, Material>& materials,
+                   std::optional<Section>& pending_impact) {
   s.allow_only(kBodyKeys);
   BodySpec b;
   b.name = name;
@@ -179,7 +270,7 @@ BodySpec read_body(const std::string& name, const Section& s,
       break;
   }
   b.position = s.vec3("position");
-  read_motion(s, b);
+  read_motion(s, b, pending_impact);
   return b;
 }
 
@@ -212,7 +303,14 @@ std::vector<BodySpec> read_bodies(const Section& root, const std::map<std::strin
     root.reader().fail(all.line(), "bodies", "expected at least one [bodies.NAME] table");
   }
   std::vector<BodySpec> out;
-  for (const auto& [name, s] : all.subsections()) out.push_back(read_body(name, s, materials));
+  std::vector<PendingImpact> pending;
+  for (const auto& [name, s] : all.subsections()) {
+    std::optional<Section> impact;
+    out.push_back(read_body(name, s, materials, impact));
+    if (impact) pending.push_back({out.size() - 1, *impact});
+  }
+  // After every body: an impact's normal points at its partner, wherever that is in the file.
+  for (const PendingImpact& p : pending) out[p.body].velocity = resolve_impact(p.impact, out, p.body);
   return out;
 }
 

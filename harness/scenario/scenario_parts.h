@@ -38,6 +38,12 @@ std::map<std::string, std::string> read_notes(const Section& root);
 // `case_labels` are the labels of the scenario's cases (a choice may only name those).
 ReportChoice read_report(const Section& root, const std::vector<std::string>& case_labels);
 
+// ---- scenario_literature.cpp: [literature.METRIC] ----
+
+// `models` are run.models, `case_labels` the scenario's case labels ("sweep" too when it has a sweep).
+std::vector<LiteratureValue> read_literature(const Section& root, const std::vector<NormalModel>& models,
+                                             const std::vector<std::string>& case_labels, bool has_sweep);
+
 // ---- scenario_bodies.cpp: [materials.*], [bodies.*] ----
 
 std::map<std::string, Material> read_materials(const Section& root);

@@ -47,6 +47,27 @@ TEST(NormalImpactObservables, PlateAnywhereInItsPlane) {
   EXPECT_EQ(elsewhere.values.at("e_out"), at_origin.values.at("e_out"));
 }
 
+// physics.md eq. (69a): the largest recorded normal force of an elastic Hertz impact is the closed
+// form's, read from the contacts of the frames.
+TEST(NormalImpactObservables, LargestNormalForceOfAnElasticImpact) {
+  const Scenario s = parse_scenario(test::ScenarioText(test::kSphereOnPlate)
+                                        .set("run.models", "[\"hertz\"]")
+                                        .set("run.duration", "0.05")
+                                        .set("materials.bead.restitution", "1.0")
+                                        .set("bodies.ball.position", "[0, 0, 0.505]")
+                                        .str(),
+                                    "plate.toml");
+  const Case& c = s.cases.at(0);
+  const RunOutput run = run_solver(c);
+  ASSERT_EQ(run.status, "ok") << run.log;
+  const Observables o = extract_observables(c, run.trajectory);
+  const kinds::Expectations p = kinds::predict(c);
+  ASSERT_TRUE(p.count("max_normal_force"));
+  EXPECT_GT(o.values.at("max_normal_force"), 0.0);
+  // dt = 1e-5 against t_c = 0.019 s: the peak is read within 1e-3
+  EXPECT_NEAR(o.values.at("max_normal_force") / p.at("max_normal_force").value, 1.0, 1e-3);
+}
+
 // physics.md eqs. (77a), (78a): a slow box stops at the stop speed, and the closed form says when.
 // Against v0 / (mu g) (the rest at v = 0) the box at 0.02 m/s reads 5% early.
 TEST(SlidingObservables, SlowBoxStopsWhereTheClosedFormSays) {

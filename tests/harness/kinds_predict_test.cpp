@@ -70,11 +70,15 @@ TEST(Predict, NormalImpactHertzElastic) {
                            {sphere("a", Vec3(-0.6, 0, 0), Vec3(1, 0, 0)),
                             sphere("b", Vec3(0.6, 0, 0), Vec3(-1, 0, 0))});
   const auto p = predict(c);
-  ASSERT_EQ(p.size(), 3u);
+  ASSERT_EQ(p.size(), 4u);
   EXPECT_EQ(p.at("e_out").value, 1.0);
   // R = 0.25, M = 0.5, v = 2: the values of HertzImpact.MaxOverlapAndContactTime
   expect_rel(p.at("max_overlap").value, 0.011325387243, hand_rel);
   expect_rel(p.at("contact_time").value, 0.016666865613, hand_rel);
+  // physics.md eq. (69a): 4/3 E* sqrt(R) d^(3/2), E* = E / (2 (1 - nu^2)) = 274725.27 Pa: 219.39 N, which
+  // is also 1/2 M v^2 = 2/5 F_max d_max (the energy of the impact stored at the peak).
+  expect_rel(p.at("max_normal_force").value, 4.0 / 3.0 * 274725.2747 * 0.5 * std::pow(0.011325387243, 1.5), hand_rel);
+  expect_rel(p.at("max_normal_force").value, 0.5 * 0.5 * 4.0 / (0.4 * 0.011325387243), hand_rel);
 }
 
 TEST(Predict, NormalImpactMixesRestitutionByMinimum) {

@@ -413,15 +413,16 @@ TEST(ScenarioErrors, UnknownKey) {
        "you mean radius?"},
       {with_appended("[gravityy]\nmagnitude = 1\n"),
        "bad.toml:27: gravityy: unknown key; expected one of test, run, gravity, materials, bodies, "
-       "cloud, stop, observe, sweep, tolerances, cross_tolerances, expected_divergences, notes, report; did you mean "
+       "cloud, stop, observe, sweep, tolerances, cross_tolerances, expected_divergences, notes, report, literature; "
+       "did you mean "
        "gravity?"},
       {edited("dt = 1e-5", "dt = 1e-5\nbanana = 1"),
        "bad.toml:7: run.banana: unknown key; expected one of models, tangential, coulomb_reset, "
        "no_tension, characteristic_velocity, dt, duration, settle_time, record_every"},
       {edited("velocity = [0, 0, -1]",
               "impact = { normal_speed = 1, angle = 30, normal = [0, 0, -1], tangent = [1, 0, 0] }"),
-       "bad.toml:20: bodies.ball.impact.angle: unknown key; expected one of normal_speed, angle_deg, "
-       "normal, tangent"},
+       "bad.toml:20: bodies.ball.impact.angle: unknown key; expected one of normal_speed, speed, angle_deg, "
+       "normal, tangent, partner"},
       // A key of another shape would be ignored silently.
       {edited("normal = [0, 0, 1]", "normal = [0, 0, 1]\nradius = 1"),
        "bad.toml:27: bodies.floor.radius: not used by a plate (it takes normal); remove it"},

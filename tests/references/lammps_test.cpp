@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../../references/lammps/src/layout.h"
 #include "../../references/lammps/src/mapping.h"
 #include "harness/scenario/scenario.h"
 #include "demcheck/lammps/lammps.h"
@@ -103,6 +104,19 @@ TEST(LammpsDeck, MatchesGoldenFiles) {
   const Scenario spin = load_bundled("7_spinning.toml");
   expect_golden("spinning_hertz.in", make_deck(cases_of(spin, NormalModel::hertz), Mapping::workaround));
   expect_golden("spinning_hertz_naive.in", make_deck(cases_of(spin, NormalModel::hertz), Mapping::naive));
+}
+
+// Metres between the cases (and around them) of millimetre beads would ask LAMMPS for more
+// atom-sorting bins than it allows ("Too many atom sorting bins"): the clearance shrinks with the
+// beads, and stays 10 m for the 0.5 m beads of the paper's tests (the golden decks).
+TEST(LammpsLayout, ClearanceShrinksWithMillimetreBeads) {
+  const Scenario small = load_bundled("bench_chung_ooi_3_restitution.toml");
+  const detail::Layout millimetre = detail::make_layout(cases_of(small, NormalModel::hertz), Mapping::workaround);
+  EXPECT_LT(millimetre.spacing, 0.2);  // 2 reach (~5 mm) + 20 diameters (0.1 m)
+  const std::string deck = make_deck(cases_of(small, NormalModel::hertz), Mapping::workaround);
+  EXPECT_NE(deck.find("region domain block -0.02 0.02 "), std::string::npos) << deck.substr(0, 400);
+  const Scenario paper = load_bundled("3_normal_impact.toml");
+  EXPECT_GT(detail::make_layout(cases_of(paper, NormalModel::hooke), Mapping::workaround).spacing, 10.0);
 }
 
 TEST(LammpsDump, ParsesCapturedDumps) {

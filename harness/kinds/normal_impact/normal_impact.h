@@ -5,9 +5,9 @@
 
 namespace demcheck::kinds::normal_impact {
 
-// e_out, contact_time, max_overlap
+// e_out, contact_time, max_overlap, max_normal_force
 void observe(const Case& c, const Trajectory& t, Observables& o);
-// e_out; hertz with e == 1 also contact_time, max_overlap
+// e_out; hertz with e == 1 also contact_time, max_overlap, max_normal_force
 Expectations predict(const Case& c);
 nlohmann::json pictures(const std::string& test);
 

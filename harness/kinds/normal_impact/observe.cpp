@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 
 #include "normal_impact.h"
 #include "harness/observe/observables_util.h"
@@ -14,7 +15,7 @@ using obs::kNaN;
 // whose impact lasts less than one recorded frame is measured the same way. The contact time and the
 // maximum overlap come from the gap over the frames, its two zero crossings interpolated linearly:
 // |x_j - x_i| - r_i - r_j between two spheres, (x_i - x_p) . n_p - r_i against a plate (any point of
-// its plane may be its position).
+// its plane may be its position). The largest normal force is read from the recorded contacts.
 void observe(const Case& c, const Trajectory& t, Observables& o) {
   const int i = obs::moving_body(c);
   const int j = obs::partner_body(c, i);
@@ -46,6 +47,12 @@ void observe(const Case& c, const Trajectory& t, Observables& o) {
     if (begin < t.frames.size() && end == t.frames.size()) max_overlap = std::max(max_overlap, -g);
   }
   o.values["max_overlap"] = max_overlap;
+  // The largest normal force of the contact over the recorded frames (|F_n . n|, damping included).
+  double max_force = 0.0;
+  for (const Frame& f : t.frames)
+    for (const ContactSample& s : f.contacts)
+      if (obs::joins(s, i, j)) max_force = std::max(max_force, std::abs(s.normal_force.dot(s.normal)));
+  o.values["max_normal_force"] = max_force;
   if (begin > 0 && begin < t.frames.size() && end < t.frames.size()) {
     const double start = obs::zero_crossing(t.frames[begin - 1], t.frames[begin], gap);
     const double stop = obs::zero_crossing(t.frames[end - 1], t.frames[end], gap);

@@ -52,6 +52,9 @@ Expectations predict(const Case& c) {
   out["max_overlap"] = {
       hertz_max_overlap(p.effective_mass, p.effective_radius, p.effective_young, impact_speed),
       "Hertz (15 M v^2 / (16 E* sqrt(R)))^(2/5), k_n of physics.md eq. (17)"};
+  out["max_normal_force"] = {
+      hertz_max_force(p.effective_radius, p.effective_young, out["max_overlap"].value),
+      "Hertz 4/3 E* sqrt(R) delta_max^(3/2) at the largest overlap (physics.md eq. (69a))"};
   return out;
 }
 

@@ -42,6 +42,11 @@ double hertz_max_overlap(double effective_mass, double effective_radius, double 
   return std::pow(15.0 * effective_mass * impact_speed * impact_speed / (16.0 * e_sqrt_r), 0.4);
 }
 
+// F_max = k_n d_max^(3/2), k_n = 4/3 E* sqrt(R) (physics.md eqs. (17), (69a))
+double hertz_max_force(double effective_radius, double effective_young, double max_overlap) {
+  return 4.0 / 3.0 * effective_young * std::sqrt(effective_radius) * std::pow(max_overlap, 1.5);
+}
+
 // t_c = C (M^2 / (R E*^2 v))^(1/5), C = 2.8682657 (physics.md eq. (71))
 double hertz_contact_time(double effective_mass, double effective_radius, double effective_young,
                           double impact_speed) {

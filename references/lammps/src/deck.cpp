@@ -17,7 +17,8 @@ constexpr double kPi = detail::kPi;
 constexpr double kSkinPerRadius = 0.1;
 constexpr double kDomainMargin = 2.0;  // [m] around every body; `boundary m m m` grows it as needed
 // Around a container's atoms and walls, in its largest bead diameters: a margin of metres around
-// millimetre beads would ask LAMMPS for more atom-sorting bins than it allows.
+// millimetre beads would ask LAMMPS for more atom-sorting bins than it allows. Without a container
+// the margin is kDomainMargin, or this many diameters when that is less.
 constexpr double kContainerMarginDiameters = 4.0;
 
 // Shortest text that reads back to the same double.
@@ -77,7 +78,10 @@ void write_block(std::ostringstream& deck, const std::vector<Case>& group, const
     lo[axis] = std::min(lo[axis], w.position);
     hi[axis] = std::max(hi[axis], w.position);
   }
-  const double margin = block.container.empty() ? kDomainMargin : kContainerMarginDiameters * 2.0 * largest_radius;
+  const double bead_margin = kContainerMarginDiameters * 2.0 * largest_radius;
+  const double margin = !block.container.empty() ? bead_margin
+                        : largest_radius > 0.0   ? std::min(kDomainMargin, bead_margin)
+                                                 : kDomainMargin;
   lo.array() -= margin;
   hi.array() += margin;
 

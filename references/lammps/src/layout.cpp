@@ -10,8 +10,19 @@ namespace demcheck::lammps::detail {
 
 namespace {
 
-// Cases of a block are this far apart beyond the largest distance a body travels.
+// Cases of a block are this far apart beyond the largest distance a body travels, but never more than
+// this many diameters of the largest sphere: metres between millimetre beads would ask LAMMPS for more
+// atom-sorting bins than it allows.
 constexpr double kCaseClearance = 10.0;  // [m]
+constexpr double kCaseClearanceDiameters = 20.0;
+
+double largest_sphere_radius(const std::vector<Case>& group) {
+  double largest = 0.0;
+  for (const Case& c : group)
+    for (const BodySpec& b : c.bodies)
+      if (b.shape == Shape::sphere) largest = std::max(largest, b.radius);
+  return largest;
+}
 
 int plate_of(const Case& c) {
   for (std::size_t k = 0; k < c.bodies.size(); ++k)
@@ -80,7 +91,8 @@ Vec3 case_offset(double spacing, std::size_t slot) { return Vec3(0.0, spacing * 
 Layout make_layout(const std::vector<Case>& group, Mapping mapping) {
   Layout layout;
   for (const Case& c : group) layout.spacing = std::max(layout.spacing, 2.0 * reach(c));
-  layout.spacing += kCaseClearance;
+  const double largest = largest_sphere_radius(group);
+  layout.spacing += largest > 0.0 ? std::min(kCaseClearance, kCaseClearanceDiameters * 2.0 * largest) : kCaseClearance;
   Block block;
   auto flush = [&] {
     if (!block.cases.empty()) layout.blocks.push_back(std::move(block));

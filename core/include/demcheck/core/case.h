@@ -126,6 +126,19 @@ struct ExpectedDivergence {
   std::string reason;
 };
 
+// A published value of one metric ([literature.METRIC]): every code's value on the cases and models
+// it names is graded against it (rows with reference "literature"), the uncertainty as tolerance.
+struct LiteratureValue {
+  std::string metric;              // the key `metric`, else the table's name
+  double value = 0.0;              // the published value
+  double uncertainty = 0.0;        // absolute, or relative to |value| when `relative`
+  bool relative = false;           // given as `relative_uncertainty`
+  std::vector<std::string> cases;  // case labels ("sweep" for a sweep-level metric); empty = every case
+  std::vector<std::string> models; // empty = every model of run.models
+  std::string source;              // the citation, as written in the file
+  std::string why;                 // the reason for the uncertainty (its rounding, ...); may be empty
+};
+
 // A choice of a scenario's cases by their labels: every case, or those listed (none when empty).
 struct CaseChoice {
   bool all = false;
@@ -157,6 +170,7 @@ struct Scenario {
   std::vector<ExpectedDivergence> expected_divergences;
   std::map<std::string, std::string> notes;  // metric -> explanation written in the file
   ReportChoice report;
+  std::vector<LiteratureValue> literature;  // published values ([literature.METRIC])
 };
 
 }  // namespace demcheck

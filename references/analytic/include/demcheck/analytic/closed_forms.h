@@ -45,6 +45,8 @@ double flores_static_overlap(double load, double normal_stiffness);
 // d_max = (15 M v^2 / (16 E* sqrt(R)))^(2/5), v the relative impact speed.
 double hertz_max_overlap(double effective_mass, double effective_radius, double effective_young,
                          double impact_speed);
+// The largest force of that impact, at d_max: F_max = 4/3 E* sqrt(R) d_max^(3/2) (physics.md eq. (69a)).
+double hertz_max_force(double effective_radius, double effective_young, double max_overlap);
 // Hertz contact duration: t_c = C (M^2 / (R E*^2 v))^(1/5), C = 2 (2/5) B(2/5, 1/2) (15/16)^(2/5)
 // = 2.8682657 (physics.md eq. (71); the same law, integrated).
 double hertz_contact_time(double effective_mass, double effective_radius, double effective_young,
