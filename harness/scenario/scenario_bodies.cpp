@@ -159,7 +159,8 @@ std::size_t impact_partner(const Section& s, const std::vector<BodySpec>& bodies
 // The direction of approach towards the partner: into a plate (-its normal), else along the line of
 // centres from the body to the partner's centre.
 Vec3 normal_towards(const Section& s, const BodySpec& body, const BodySpec& partner) {
-  if (partner.shape == Shape::plate) return -partner.normal.normalized();
+  // 0 - n rather than -n: a zero component stays +0 (messages print [0, 0, -1], not [-0, -0, -1]).
+  if (partner.shape == Shape::plate) return Vec3(Vec3::Zero() - partner.normal.normalized());
   const Vec3 line = partner.position - body.position;
   if (line.norm() < kDegenerateLength)
     s.fail("partner", fmt::format("expected a partner whose centre is apart from the body's, got \"{}\" at the same "

@@ -71,9 +71,9 @@ TEST(ScenarioLiterature, BadInputNamesFileLineKeyAndWhatWasExpected) {
       {head + "value = 0.5\nuncertainty = 1e-3\nsource = \"P\"\nmodels = [\"flores\"]\n",
        "bad.toml:31: literature.e_out.models[0]: expected one of the models in run.models (hooke, hertz), got "
        "\"flores\""},
-      {head + "value = 0.5\nuncertainty = 1e-3\nsource = \"P\"\ncases = [\"bsae\"]\n",
+      {head + "value = 0.5\nuncertainty = 1e-3\nsource = \"P\"\ncases = [\"basee\"]\n",
        "bad.toml:31: literature.e_out.cases[0]: expected a case label of this scenario (one of base), got "
-       "\"bsae\"; did you mean base?"},
+       "\"basee\"; did you mean base?"},
       {head + "value = 0.5\nuncertainty = 1e-3\nsource = \"P\"\ncases = [\"sweep\"]\n",
        "bad.toml:31: literature.e_out.cases[0]: expected a case label of this scenario (one of base), got "
        "\"sweep\""},
