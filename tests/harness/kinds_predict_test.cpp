@@ -75,6 +75,10 @@ TEST(Predict, NormalImpactHertzElastic) {
   // R = 0.25, M = 0.5, v = 2: the values of HertzImpact.MaxOverlapAndContactTime
   expect_rel(p.at("max_overlap").value, 0.011325387243, hand_rel);
   expect_rel(p.at("contact_time").value, 0.016666865613, hand_rel);
+  // physics.md eq. (69a): 4/3 E* sqrt(R) d^(3/2), E* = E / (2 (1 - nu^2)) = 274725.27 Pa: 219.39 N, which
+  // is also 1/2 M v^2 = 2/5 F_max d_max (the energy of the impact stored at the peak).
+  expect_rel(p.at("peak_normal_force").value, 4.0 / 3.0 * 274725.2747 * 0.5 * std::pow(0.011325387243, 1.5), hand_rel);
+  expect_rel(p.at("peak_normal_force").value, 0.5 * 0.5 * 4.0 / (0.4 * 0.011325387243), hand_rel);
 }
 
 TEST(Predict, NormalImpactMixesRestitutionByMinimum) {

@@ -15,7 +15,7 @@ using obs::kNaN;
 // whose impact lasts less than one recorded frame is measured the same way. The contact time and the
 // maximum overlap come from the gap over the frames, its two zero crossings interpolated linearly:
 // |x_j - x_i| - r_i - r_j between two spheres, (x_i - x_p) . n_p - r_i against a plate (any point of
-// its plane may be its position).
+// its plane may be its position). The peak normal force is read from the recorded contacts.
 void observe(const Case& c, const Trajectory& t, Observables& o) {
   const int i = obs::moving_body(c);
   const int j = obs::partner_body(c, i);
