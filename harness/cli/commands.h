@@ -21,6 +21,7 @@ struct MatrixCommandOptions {
   std::vector<std::string> codes;    // only these reference codes; empty = all
   double timeout_seconds = 300.0;    // per reference process
   std::string mutation_check;        // nightly: tools/mutation-check to run and store; "" = none
+  bool invariance = false;           // verify: also the invariance rows (harness/run/invariance.h); nightly always
 };
 
 // `demcheck run FILE --out DIR [--code lammps [--mpi N]]`: one scenario through the solver (or one

@@ -12,6 +12,8 @@
 
 #include "harness/cli/commands.h"
 #include "harness/compare/compare.h"
+#include "harness/compare/invariance.h"
+#include "harness/run/invariance.h"
 #include "harness/run/matrix.h"
 #include "harness/history/history.h"
 #include "harness/history/mutation_rows.h"
@@ -164,6 +166,13 @@ int run_matrix_command(const MatrixCommandOptions& options, const std::string& k
         std::cerr << code.name << ": " << e.what() << "\n";
         return kExitBadInput;
       }
+    }
+  }
+  if (options.invariance || kind == "nightly") {
+    matrix_options.progress = nullptr;
+    for (const invariance::InvarianceRun& transformed : invariance::run_invariance(out.scenarios, matrix_options)) {
+      const std::vector<Row> rows = invariance::invariance_rows(out.scenarios, out.matrix, transformed);
+      out.rows.insert(out.rows.end(), rows.begin(), rows.end());
     }
   }
   if (kind == "nightly") {

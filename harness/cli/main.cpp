@@ -82,6 +82,9 @@ int main(int argc, char** argv) {
                                                   "exit 1 if any row fails");
   verify->add_option("--out", verify_options.out_dir, "output folder (default reports/verify)");
   add_matrix_options(verify, verify_options);
+  verify->add_flag("--invariance", verify_options.invariance,
+                   "also rerun every two-body case swapped, rotated and boosted through every code, each held to its "
+                   "untransformed run (nightly always does)");
 
   MatrixCommandOptions nightly_options = verify_options;
   nightly_options.out_dir = "reports/nightly";

@@ -26,6 +26,11 @@ Expectations predict_sweep(const std::vector<Case>& cases_of_one_model) {
   return k != nullptr && k->predict_sweep != nullptr ? k->predict_sweep(cases_of_one_model) : Expectations{};
 }
 
+Dimension dimension_of(const Case& c, std::string_view metric) {
+  const Kind* k = find(c.kind.name);
+  return k != nullptr && k->dimension != nullptr ? k->dimension(metric) : Dimension::unknown;
+}
+
 namespace {
 
 // The scenario's choice where it makes one, else the kind's default (none for an unregistered kind).

@@ -3,9 +3,11 @@
 // those folders branches on a kind: the stages ask the registry.
 #pragma once
 
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -30,6 +32,19 @@ using PredictCase = Expectations (*)(const Case& c);
 using PredictSweep = Expectations (*)(const std::vector<Case>& cases_of_one_model);
 using Pictures = nlohmann::json (*)(const std::string& test);
 
+// The physical dimension of a metric, for the scale a vanishing value is measured against (the
+// absolute floor of the invariance rows, harness/compare/invariance.h).
+enum class Dimension { unknown, ratio, length, speed, spin, time, force, torque, angle_deg };
+using MetricDimension = Dimension (*)(std::string_view metric);
+using DimensionTable = std::initializer_list<std::pair<std::string_view, Dimension>>;
+
+// `metric` looked up in a kind's table of its metrics; unknown when absent.
+inline Dimension look_up(DimensionTable table, std::string_view metric) {
+  for (const auto& [name, dimension] : table)
+    if (name == metric) return dimension;
+  return Dimension::unknown;
+}
+
 // One registered kind: plain data and the functions of its folder.
 struct Kind {
   std::string name{};            // the word of [test] kind, and "kind:<name>" in a code's allow-list
@@ -42,6 +57,7 @@ struct Kind {
   bool container = false;                  // Case::container of its cases
   bool needs_stop = false;                 // its scenarios must have a [stop] table
   Pictures pictures = nullptr;             // its pictures as data for reports/plot.py (docs/report-data.md)
+  MetricDimension dimension = nullptr;     // the dimension of each of its metrics; nullptr: unknown
 };
 
 // Every registered kind, in the order of harness/kinds/registry.cpp.
@@ -56,6 +72,10 @@ const Kind* find(std::string_view name);
 Expectations predict(const Case& c);
 // The closed forms of one model's sweep (the cases' kind is that of the first).
 Expectations predict_sweep(const std::vector<Case>& cases_of_one_model);
+
+// The dimension of `metric` of the case's kind (per-case and sweep metrics alike); unknown for an
+// unregistered kind, a kind that declares none, or a metric it does not know.
+Dimension dimension_of(const Case& c, std::string_view metric);
 
 // Whether the report compares the trajectories of case `c` of `s` between codes, and whether it
 // keeps them at all (for its pictures; a compared trajectory is kept): [report] of the scenario

@@ -21,13 +21,21 @@ nlohmann::json pictures(const std::string& test) {
   return nlohmann::json::array({figure});
 }
 
+// The dimension of each metric (the scale of the invariance rows' floor).
+Dimension dimension(std::string_view metric) {
+  return look_up({{"held", Dimension::ratio}, {"min_overlap", Dimension::length}, {"settled_net_force", Dimension::force},
+                   {"settled_elastic_force", Dimension::force}, {"bond_number", Dimension::ratio}},
+                 metric);
+}
+
 // A few cases: every trajectory is kept for the picture.
 Kind kind() {
   return {.name = "cohesion",
           .observe = observe,
           .predict = predict,
           .keep_trajectories = {.all = true},
-          .pictures = pictures};
+          .pictures = pictures,
+          .dimension = dimension};
 }
 
 }  // namespace demcheck::kinds::cohesion

@@ -22,10 +22,17 @@ nlohmann::json pictures(const std::string& test) {
   return nlohmann::json::array({figure});
 }
 
+// The dimension of each metric (the scale of the invariance rows' floor).
+Dimension dimension(std::string_view metric) {
+  return look_up({{"e_out", Dimension::ratio}, {"max_overlap", Dimension::length}, {"contact_time", Dimension::time}},
+                 metric);
+}
+
 // A sweep of about a hundred impacts: no trajectory is kept unless the scenario's [report] names the
 // cases (harness/scenarios/3_normal_impact.toml keeps and compares one).
 Kind kind() {
-  return {.name = "normal_impact", .observe = observe, .predict = predict, .pictures = pictures};
+  return {.name = "normal_impact", .observe = observe, .predict = predict, .pictures = pictures,
+          .dimension = dimension};
 }
 
 }  // namespace demcheck::kinds::normal_impact

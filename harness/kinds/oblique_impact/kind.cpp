@@ -26,6 +26,14 @@ nlohmann::json pictures(const std::string& test) {
   return nlohmann::json::array({figure});
 }
 
+// The dimension of each metric (the scale of the invariance rows' floor).
+Dimension dimension(std::string_view metric) {
+  return look_up({{"phi_deg", Dimension::angle_deg}, {"e_t", Dimension::ratio}, {"e_n", Dimension::ratio},
+                   {"omega_out", Dimension::spin}, {"slid_throughout", Dimension::ratio},
+                   {"onset_full_sliding_deg", Dimension::angle_deg}, {"omega_saturation_deg", Dimension::angle_deg}},
+                 metric);
+}
+
 // A sweep of about 150 angles per model: no trajectory is kept unless the scenario's [report] asks.
 Kind kind() {
   return {.name = "oblique_impact",
@@ -33,7 +41,8 @@ Kind kind() {
           .observe_sweep = observe_sweep,
           .predict = predict,
           .predict_sweep = predict_sweep,
-          .pictures = pictures};
+          .pictures = pictures,
+          .dimension = dimension};
 }
 
 }  // namespace demcheck::kinds::oblique_impact

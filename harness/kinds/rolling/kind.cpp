@@ -10,13 +10,23 @@ nlohmann::json pictures(const std::string& test) {
                              "the norm of the contact's rolling torque (mr)");
 }
 
+// The dimension of each metric (the scale of the invariance rows' floor).
+Dimension dimension(std::string_view metric) {
+  return look_up({{"slip_end_time", Dimension::time}, {"slip_end_speed", Dimension::speed},
+                   {"pure_rolling_time", Dimension::time}, {"stop_time", Dimension::time},
+                   {"stop_distance", Dimension::length}, {"rolling_torque_mean", Dimension::torque},
+                   {"rolling_torque_spread", Dimension::ratio}},
+                 metric);
+}
+
 // One case per model: its trajectory is drawn and compared between codes.
 Kind kind() {
   return {.name = "rolling",
           .observe = observe,
           .predict = predict,
           .compare_trajectories = {.all = true},
-          .pictures = pictures};
+          .pictures = pictures,
+          .dimension = dimension};
 }
 
 }  // namespace demcheck::kinds::rolling

@@ -10,13 +10,21 @@ nlohmann::json pictures(const std::string& test) {
                              "the norm of the contact's spinning torque (mt)");
 }
 
+// The dimension of each metric (the scale of the invariance rows' floor).
+Dimension dimension(std::string_view metric) {
+  return look_up({{"spin_stop_time", Dimension::time}, {"spin_torque_mean", Dimension::torque},
+                   {"spin_torque_spread", Dimension::ratio}, {"static_overlap", Dimension::length}},
+                 metric);
+}
+
 // One case per model: its trajectory is drawn and compared between codes.
 Kind kind() {
   return {.name = "spinning",
           .observe = observe,
           .predict = predict,
           .compare_trajectories = {.all = true},
-          .pictures = pictures};
+          .pictures = pictures,
+          .dimension = dimension};
 }
 
 }  // namespace demcheck::kinds::spinning

@@ -19,13 +19,22 @@ nlohmann::json pictures(const std::string& test) {
   return nlohmann::json::array({figure});
 }
 
+// The dimension of each metric (the scale of the invariance rows' floor); overlap_<lower>_<upper> per pair.
+Dimension dimension(std::string_view metric) {
+  if (metric.starts_with("overlap_")) return Dimension::length;
+  return look_up({{"lateral_drift_max", Dimension::length}, {"spin_max", Dimension::spin},
+                  {"max_speed_end", Dimension::speed}},
+                 metric);
+}
+
 // A few cases: every trajectory is kept for the picture; the drift is compared through the rows.
 Kind kind() {
   return {.name = "stack",
           .observe = observe,
           .predict = predict,
           .keep_trajectories = {.all = true},
-          .pictures = pictures};
+          .pictures = pictures,
+          .dimension = dimension};
 }
 
 }  // namespace demcheck::kinds::stack
