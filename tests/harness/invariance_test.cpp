@@ -179,9 +179,16 @@ TEST(InvarianceRow, ScalesFromTheCasePhysics) {
   EXPECT_EQ(metric_scale(c, "unheard_of").value, 0.0);
 }
 
-// Two spheres meeting head on through the solver: every transformation keeps every observable.
+// Two spheres meeting head on through the solver: every transformation keeps every observable. The
+// gap is 5.026 mm, not the file's 5 mm: 5 mm closes at 2 m/s in exactly 125 steps of 2e-5 s, so the
+// step at which the contact begins is decided by round-off, which differs between frames (the
+// rotated and the boosted runs then differ by 1e-6 in e').
 TEST(InvarianceRows, HeadOnImpactThroughTheSolverIsInvariant) {
-  const Scenario s = parse_scenario(std::string(test::kSpheresHeadOn), "head_on.toml");
+  const Scenario s = parse_scenario(test::ScenarioText(test::kSpheresHeadOn)
+                                        .set("bodies.left.position", "[0, 0, -0.502513]")
+                                        .set("bodies.right.position", "[0, 0, 0.502513]")
+                                        .str(),
+                                    "head_on.toml");
   MatrixOptions options;
   options.solver_only = true;
   options.work_dir = test::scratch_dir("invariance", "rows").string();
@@ -195,6 +202,23 @@ TEST(InvarianceRows, HeadOnImpactThroughTheSolverIsInvariant) {
       EXPECT_EQ(r.status, "pass") << r.reference << " " << r.metric << " " << r.value << " " << r.expected;
       EXPECT_EQ(r.reference, reference_of(run.cases.transform));
     }
+  }
+}
+
+// The same impact from the file's 5 mm gap, which closes on a step boundary: the swap and the
+// permutation keep the arithmetic (and pass); the rotation and the boost change the round-off of the
+// positions, which moves the onset by a step, and their rows say so (a change of 1e-6 in e').
+TEST(InvarianceRows, ContactBeginningOnAStepBoundaryIsCaughtByTheRotation) {
+  const Scenario s = parse_scenario(std::string(test::kSpheresHeadOn), "head_on.toml");
+  MatrixOptions options;
+  options.solver_only = true;
+  options.work_dir = test::scratch_dir("invariance", "boundary").string();
+  const std::vector<std::vector<CodeResults>> matrix = run_matrix({s}, options);
+  for (const InvarianceRun& run : run_invariance({s}, options)) {
+    bool any_fail = false;
+    for (const Row& r : invariance_rows({s}, matrix, run)) any_fail = any_fail || r.status == "fail";
+    EXPECT_EQ(any_fail, run.cases.transform == Transform::rotation || run.cases.transform == Transform::boost)
+        << to_string(run.cases.transform);
   }
 }
 
