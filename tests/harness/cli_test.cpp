@@ -103,6 +103,37 @@ TEST(Cli, TimeStepAboveAFifteenthOfTheContactTimeIsAWarning) {
 
 // Where two variants of a code would run the same input (LAMMPS's naive mapping of Hooke is the
 // workaround's deck line for line), it runs once and both columns carry its output, saying so.
+// verify --invariance adds the rows of the four transformations (harness/run/invariance.h); plain
+// verify has none. The gap is off the step grid (invariance_test.cpp), so every row passes.
+TEST(Cli, VerifyWithInvarianceAddsItsRowsAndPlainVerifyHasNone) {
+  const fs::path dir = fresh_dir("invariance");
+  fs::create_directories(dir / "scenarios");
+  std::ofstream(dir / "scenarios" / "impact.toml") << ScenarioText(kImpact)
+                                                         .set("bodies.left.position", "[0, 0, -0.502513]")
+                                                         .set("bodies.right.position", "[0, 0, 0.502513]")
+                                                         .str();
+  const std::string args = "verify --solver-only --scenarios " + (dir / "scenarios").string() + " --out ";
+  auto references = [](const fs::path& results) {
+    std::vector<std::string> found;
+    for (const nlohmann::json& row : nlohmann::json::parse(read(results))) {
+      const std::string reference = row.at("reference");
+      if (reference.rfind("invariance/", 0) != 0) continue;
+      EXPECT_EQ(row.at("status"), "pass") << row.dump();
+      if (std::find(found.begin(), found.end(), reference) == found.end()) found.push_back(reference);
+    }
+    std::sort(found.begin(), found.end());
+    return found;
+  };
+  Result r = demcheck(args + (dir / "plain").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(references(dir / "plain" / "results.json").empty());
+  r = demcheck(args + (dir / "with").string() + " --invariance");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(references(dir / "with" / "results.json"),
+            (std::vector<std::string>{"invariance/boost", "invariance/permutation", "invariance/rotation",
+                                      "invariance/swap"}));
+}
+
 TEST(Cli, IdenticalInputsOfTwoVariantsRunOnce) {
   const fs::path dir = fresh_dir("identical_inputs");
   fs::create_directories(dir / "scenarios");
