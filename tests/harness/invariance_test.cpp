@@ -197,7 +197,7 @@ TEST(InvarianceRows, HeadOnImpactThroughTheSolverIsInvariant) {
   ASSERT_EQ(runs.size(), std::size(kTransforms));
   for (const InvarianceRun& run : runs) {
     const std::vector<Row> rows = invariance_rows({s}, matrix, run);
-    ASSERT_EQ(rows.size(), 3u) << to_string(run.cases.transform);  // e_out, max_overlap, contact_time
+    ASSERT_EQ(rows.size(), 4u) << to_string(run.cases.transform);  // e_out, max_overlap, contact_time, peak_normal_force
     for (const Row& r : rows) {
       EXPECT_EQ(r.status, "pass") << r.reference << " " << r.metric << " " << r.value << " " << r.expected;
       EXPECT_EQ(r.reference, reference_of(run.cases.transform));

@@ -24,7 +24,8 @@ nlohmann::json pictures(const std::string& test) {
 
 // The dimension of each metric (the scale of the invariance rows' floor).
 Dimension dimension(std::string_view metric) {
-  return look_up({{"e_out", Dimension::ratio}, {"max_overlap", Dimension::length}, {"contact_time", Dimension::time}},
+  return look_up({{"e_out", Dimension::ratio}, {"max_overlap", Dimension::length}, {"contact_time", Dimension::time},
+                   {"peak_normal_force", Dimension::force}},
                  metric);
 }
 

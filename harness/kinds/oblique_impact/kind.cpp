@@ -29,7 +29,8 @@ nlohmann::json pictures(const std::string& test) {
 // The dimension of each metric (the scale of the invariance rows' floor).
 Dimension dimension(std::string_view metric) {
   return look_up({{"phi_deg", Dimension::angle_deg}, {"e_t", Dimension::ratio}, {"e_n", Dimension::ratio},
-                   {"omega_out", Dimension::spin}, {"slid_throughout", Dimension::ratio},
+                   {"omega_out", Dimension::spin}, {"omega_out_signed", Dimension::spin}, {"v_t_out", Dimension::speed},
+                   {"slid_throughout", Dimension::ratio},
                    {"onset_full_sliding_deg", Dimension::angle_deg}, {"omega_saturation_deg", Dimension::angle_deg}},
                  metric);
 }
