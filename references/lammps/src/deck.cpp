@@ -115,10 +115,13 @@ void write_block(std::ostringstream& deck, const std::vector<Case>& group, const
         deck << fmt::format("pair_coeff {} {} {}\n", a.type, o.type,
                             detail::contact_coefficients(c, c.bodies[a.body], c.bodies[o.body], false, mapping));
       }
-  for (std::size_t w = 0; w < block.walls.size(); ++w) {
-    deck << fmt::format("group wall_{} id{}\n", w + 1, ids(block.walls[w].atoms));
+  auto wall_fix = [&](std::size_t w) {
     deck << fmt::format("fix wall_{0} wall_{0} wall/gran granular {1} zplane {2} NULL contacts\n", w + 1,
                         block.walls[w].coefficients, g17(block.walls[w].height));
+  };
+  for (std::size_t w = 0; w < block.walls.size(); ++w) {
+    deck << fmt::format("group wall_{} id{}\n", w + 1, ids(block.walls[w].atoms));
+    wall_fix(w);
   }
   for (std::size_t w = 0; w < block.container.size(); ++w) {
     const detail::ContainerWall& wall = block.container[w];
@@ -164,6 +167,16 @@ void write_block(std::ostringstream& deck, const std::vector<Case>& group, const
     deck << "# settle at rest, then launch at t = 0\n";
     deck << fmt::format("run {}\n", settle_steps);
     deck << "reset_timestep 0\n";
+    // fix wall/gran converts a Tsuji coefficient to its damping in place in init(), which every `run`
+    // calls: the launch run would damp with Tsuji(Tsuji(x)) (docs/references/lammps.md). The
+    // standard mapping defines the wall again, at rest, so that it is converted once; the naive
+    // mapping keeps what a user's deck of two runs gets.
+    if (mapping != Mapping::naive)
+      for (std::size_t w = 0; w < block.walls.size(); ++w)
+        if (block.walls[w].coefficients.find("damping tsuji") != std::string::npos) {
+          deck << fmt::format("unfix wall_{}\n", w + 1);
+          wall_fix(w);
+        }
   }
   launch();
   // a settling bed: a frame at every check of [stop], so that its settled frame is one of them
