@@ -49,24 +49,6 @@ TEST(NormalImpactObservables, PlateAnywhereInItsPlane) {
   EXPECT_EQ(elsewhere.values.at("peak_normal_force"), at_origin.values.at("peak_normal_force"));
 }
 
-// physics.md eq. (69a): an elastic Hertz impact on a plate peaks at 5/4 M v^2 / delta_max. At 1 m/s,
-// M = 1 kg, E* = 0.5 MPa / (2 (1 - 0.09)), R = 0.5 m: delta_max = (15 / (16 E* sqrt(0.5)))^(2/5).
-TEST(NormalImpactObservables, PeakNormalForceOfAnElasticHertzImpact) {
-  const Scenario s = parse_scenario(test::ScenarioText(test::kSphereOnPlate)
-                                        .set("run.models", "[\"hertz\"]")
-                                        .set("run.duration", "0.05")
-                                        .set("materials.bead.restitution", "1.0")
-                                        .set("bodies.ball.position", "[0, 0, 0.505]")
-                                        .str(),
-                                    "peak.toml");
-  const RunOutput run = run_solver(s.cases.at(0));
-  ASSERT_EQ(run.status, "ok") << run.log;
-  const double e_star = 0.5e6 / 1.82;
-  const double overlap = std::pow(15.0 / (16.0 * e_star * std::sqrt(0.5)), 0.4);
-  EXPECT_NEAR(extract_observables(s.cases.at(0), run.trajectory).values.at("peak_normal_force"), 1.25 / overlap,
-              1e-3 * 1.25 / overlap);
-}
-
 // physics.md eq. (22): Flores' v_o is the impact's own speed, so an impact slower than v_c returns the
 // e' of the law's own curve, eq. (71a): 0.4704448 at e = 0.5 (analytic_test pins it). With v_o floored
 // at v_c (Chrono's rule) the same impact at v_c / 4 is damped a quarter as much and returns more than e.

@@ -121,7 +121,8 @@ TEST(Predict, ObliqueImpactAboveAndBelowThreshold) {
   EXPECT_TRUE(predict_sweep({}).empty());
 }
 
-TEST(Predict, Sliding) {
+// Test 5's box: 1 kg, a 1 m cube pushed at 5 m/s, of material "paper".
+BodySpec sliding_box() {
   BodySpec box;
   box.name = "box";
   box.shape = Shape::box;
@@ -129,6 +130,11 @@ TEST(Predict, Sliding) {
   box.mass = 1.0;
   box.half_extents = Vec3(0.5, 0.5, 0.5);
   box.velocity = Vec3(5, 0, 0);
+  return box;
+}
+
+TEST(Predict, Sliding) {
+  const BodySpec box = sliding_box();
   const Case c = make_case(TestKind{"sliding"}, NormalModel::hooke, paper_material(0.0, 0.5),
                            {plate(), box}, down);
   const auto p = predict(c);
@@ -142,13 +148,7 @@ TEST(Predict, Sliding) {
 // repulsive-load rule (33) acts on is m g + 4 F_c = 29.81 N: (25 - 1e-6) / (2 0.5 29.81) = 0.83864472 m
 // and (5 - 1e-3) / (0.5 29.81) = 0.33539081 s. The net-load rule (33a) keeps (77), (78).
 TEST(Predict, SlidingWithCohesion) {
-  BodySpec box;
-  box.name = "box";
-  box.shape = Shape::box;
-  box.material = "paper";
-  box.mass = 1.0;
-  box.half_extents = Vec3(0.5, 0.5, 0.5);
-  box.velocity = Vec3(5, 0, 0);
+  const BodySpec box = sliding_box();
   Material m = paper_material(0.0, 0.5);
   m.cohesion.model = CohesionModel::constant;
   m.cohesion.constant_force = 5.0;
