@@ -92,6 +92,25 @@ TEST(NormalImpactObservables, LargestNormalForceOfAnElasticImpact) {
   EXPECT_NEAR(o.values.at("peak_normal_force") / p.at("peak_normal_force").value, 1.0, 1e-3);
 }
 
+// physics.md eq. (76): a head-on impact has no tangent, and a rotated copy's round-off (1e-16 of the
+// speed) must not make one: e_t, v_t_out and omega_out_signed stay NaN.
+TEST(ObliqueImpactObservables, HeadOnImpactHasNoTangentialRestitution) {
+  const Scenario s = parse_scenario(test::ScenarioText(test::kSphereOnPlate)
+                                        .replace("name = \"normal_impact\"", "name = \"head_on\"\nkind = \"oblique_impact\"")
+                                        .set("run.models", "[\"hertz\"]")
+                                        .set("run.duration", "0.05")
+                                        .set("bodies.ball.position", "[0, 0, 0.505]")
+                                        .set("bodies.ball.velocity", "[2e-16, 0, -1]")
+                                        .str(),
+                                    "head_on.toml");
+  const RunOutput run = run_solver(s.cases.at(0));
+  ASSERT_EQ(run.status, "ok") << run.log;
+  const Observables o = extract_observables(s.cases.at(0), run.trajectory);
+  EXPECT_TRUE(std::isnan(o.values.at("e_t")));
+  EXPECT_TRUE(std::isnan(o.values.at("v_t_out")));
+  EXPECT_TRUE(std::isfinite(o.values.at("e_n")));
+}
+
 // physics.md eqs. (77a), (78a): a slow box stops at the stop speed, and the closed form says when.
 // Against v0 / (mu g) (the rest at v = 0) the box at 0.02 m/s reads 5% early.
 TEST(SlidingObservables, SlowBoxStopsWhereTheClosedFormSays) {

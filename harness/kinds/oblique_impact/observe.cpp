@@ -9,6 +9,10 @@ namespace demcheck::kinds::oblique_impact {
 
 using obs::kNaN;
 
+// |v_0t| / |v_0| below this is a head-on impact: 1e-12 is far above round-off (1e-16) and far below
+// any angle a scenario can mean (1e-12 rad).
+constexpr double kHeadOn = 1e-12;
+
 // docs/physics.md sec. 7.4, eq. 76: e_t = v_t' . t0 / |v_t0| of the centre (Wu et al. 2003), e_n
 // likewise along the plate normal, omega' = |w'|; signed, eq. (76a): v_t_out = v' . t0 and
 // omega_out_signed = w' . (n_p x t0), positive for the forward roll that friction drives; slid_throughout = 1 if the Coulomb clip was active
@@ -33,12 +37,15 @@ void observe(const Case& c, const Trajectory& t, Observables& o) {
     return;
   }
   const BodySample& after = t.frames[span.end].bodies[body];
-  o.values["e_t"] = v0_t.norm() > 0.0 ? after.velocity.dot(v0_t.normalized()) / v0_t.norm() : kNaN;
+  // A head-on impact has no tangent t0: its tangential speed is round-off (a rotated copy of the scene
+  // leaves about 1e-16 |v0|), below which e_t would be that round-off's quotient.
+  const bool oblique = v0_t.norm() > kHeadOn * v0.norm();
+  o.values["e_t"] = oblique ? after.velocity.dot(v0_t.normalized()) / v0_t.norm() : kNaN;
   o.values["e_n"] = after.velocity.dot(up) / v0_n;
   o.values["omega_out"] = after.angular_velocity.norm();
-  const Vec3 t0 = v0_t.norm() > 0.0 ? Vec3(v0_t.normalized()) : Vec3(Vec3::Zero());
-  o.values["v_t_out"] = v0_t.norm() > 0.0 ? after.velocity.dot(t0) : kNaN;
-  o.values["omega_out_signed"] = v0_t.norm() > 0.0 ? after.angular_velocity.dot(up.cross(t0)) : kNaN;
+  const Vec3 t0 = oblique ? Vec3(v0_t.normalized()) : Vec3(Vec3::Zero());
+  o.values["v_t_out"] = oblique ? after.velocity.dot(t0) : kNaN;
+  o.values["omega_out_signed"] = oblique ? after.angular_velocity.dot(up.cross(t0)) : kNaN;
   bool slid = true;
   for (std::size_t k = span.begin; k < span.end; ++k)
     for (const ContactSample& s : t.frames[k].contacts)
