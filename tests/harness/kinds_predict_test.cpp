@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "support/bodies.h"
 #include "harness/kinds/kinds.h"
 
 namespace demcheck::kinds {
@@ -33,24 +34,10 @@ Material paper_material(double restitution, double friction) {
 }
 
 BodySpec sphere(const std::string& name, Vec3 position, Vec3 velocity = Vec3::Zero()) {
-  BodySpec b;
-  b.name = name;
-  b.material = "paper";
-  b.radius = 0.5;
-  b.mass = 1.0;
-  b.position = position;
-  b.velocity = velocity;
-  return b;
+  return test::paper_sphere(name, "paper", position, velocity);
 }
 
-BodySpec plate() {
-  BodySpec b;
-  b.name = "plate";
-  b.shape = Shape::plate;
-  b.motion = Motion::fixed;
-  b.material = "paper";
-  return b;
-}
+BodySpec plate() { return test::fixed_plate("paper"); }
 
 Case make_case(TestKind kind, NormalModel model, Material material, std::vector<BodySpec> bodies,
                Vec3 gravity = Vec3::Zero()) {

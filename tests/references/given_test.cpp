@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "support/bodies.h"
 #include "../support/hand_computed.h"
 #include "demcheck/bullet/bullet.h"
 #include "demcheck/lammps/lammps.h"
@@ -37,24 +38,10 @@ Material bead(double restitution, double rolling = 0.0) {
 }
 
 BodySpec sphere(const std::string& name, double z, double vz) {
-  BodySpec b;
-  b.name = name;
-  b.material = "bead";
-  b.radius = 0.5;
-  b.mass = 1.0;
-  b.position = Vec3(0, 0, z);
-  b.velocity = Vec3(0, 0, vz);
-  return b;
+  return test::paper_sphere(name, "bead", Vec3(0, 0, z), Vec3(0, 0, vz));
 }
 
-BodySpec plate() {
-  BodySpec b;
-  b.name = "plate";
-  b.shape = Shape::plate;
-  b.motion = Motion::fixed;
-  b.material = "bead";
-  return b;
-}
+BodySpec plate() { return test::fixed_plate("bead"); }
 
 // Two spheres head-on (test 3's pair), or one sphere dropped on a plate under gravity.
 Case pair_case(NormalModel model, double restitution) {
