@@ -1,6 +1,7 @@
 // The registry of test kinds: its names, the scenario parser's use of them, each kind's default
 // choice of kept and compared trajectories and the [report] key that overrides it, and the pictures
 // it declares. The kinds' predictions: kinds_predict_test.cpp.
+#include "support/scenario_errors.h"
 #include "harness/kinds/kinds.h"
 
 #include <gtest/gtest.h>
@@ -37,14 +38,7 @@ std::string swept_text(const std::string& kind, const std::string& extra = "") {
   return text;
 }
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_scenario(text, "bad.toml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;
 
 std::string joined_names() {
   std::string out;

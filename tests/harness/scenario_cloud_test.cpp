@@ -6,6 +6,7 @@
 #include <numbers>
 #include <string>
 
+#include "support/scenario_errors.h"
 #include "harness/scenario/scenario.h"
 #include "support/scenarios.h"
 
@@ -20,14 +21,7 @@ std::string edited(std::string_view from, std::string_view to) {
   return test::ScenarioText(kBed).replace(from, to).str();
 }
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_scenario(text, "bed.toml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string error_of(const std::string& text) { return test::error_of(text, "bed.toml"); }
 
 TEST(ScenarioCloud, ExpandsIntoSeededNonOverlappingSpheres) {
   const Scenario s = parse_scenario(kBed, "bed.toml");

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <string>
 
+#include "support/scenario_errors.h"
 #include "harness/scenario/scenario.h"
 #include "support/scenarios.h"
 
@@ -19,14 +20,7 @@ std::string with_impact(std::string_view impact) {
   return ScenarioText(test::kSphereOnPlate).replace("velocity = [0, 0, -1]", impact).str();
 }
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_scenario(text, "bad.toml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;
 
 double rad(double deg) { return deg * std::numbers::pi / 180.0; }
 

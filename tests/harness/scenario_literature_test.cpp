@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "support/scenario_errors.h"
 #include "harness/compare/compare.h"
 #include "harness/scenario/scenario.h"
 #include "support/scenarios.h"
@@ -17,14 +18,7 @@ using test::ScenarioText;
 // kSphereOnPlate (26 lines) with `extra` appended from line 27 on.
 std::string with_literature(std::string_view extra) { return ScenarioText(test::kSphereOnPlate).append(extra).str(); }
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_scenario(text, "bad.toml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;
 
 TEST(ScenarioLiterature, ParsesEveryKey) {
   const Scenario s = parse_scenario(

@@ -1,5 +1,6 @@
 // Scenario files: a full valid file parses into the expected cases, and every class of bad input is
 // reported as "FILE:LINE: KEY: what was expected".
+#include "support/scenario_errors.h"
 #include "harness/scenario/scenario.h"
 
 #include <gtest/gtest.h>
@@ -34,15 +35,7 @@ std::string edited(std::string_view from, std::string_view to, std::string_view 
 
 std::string with_appended(std::string_view extra) { return ScenarioText(kMinimal).append(extra).str(); }
 
-// The ScenarioError message of parsing `text` as "bad.toml", or "no error".
-std::string error_of(const std::string& text) {
-  try {
-    parse_scenario(text, "bad.toml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;
 
 using test::read_text;
 
