@@ -13,10 +13,8 @@ namespace demcheck {
 namespace {
 
 bool many_body_can_run(const Case& c) {
-  if (c.container) return false;  // the matrix's solver column already runs a bed in a container many-body
-  for (const BodySpec& b : c.bodies)
-    if (b.shape == Shape::box || b.lock_rotation) return false;  // ParticleSystem turns every sphere
-  return true;
+  // the matrix's solver column already runs a bed in a container many-body
+  return !c.container && many_body_path_holds(c);
 }
 
 // The same bits, or both NaN: pass; anything else fails.

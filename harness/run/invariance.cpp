@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <iterator>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -59,9 +60,22 @@ Mat3 rotation_matrix() {
   return Eigen::AngleAxisd(kRotationDegrees * kPi / 180.0, kRotationAxis.normalized()).toRotationMatrix();
 }
 
+namespace {
+
+// The first body of `shape` in `c`, or none.
+const BodySpec* first_of_shape(const Case& c, Shape shape) {
+  for (const BodySpec& b : c.bodies)
+    if (b.shape == shape) return &b;
+  return nullptr;
+}
+
+}  // namespace
+
 Transformed transform_case(const Case& c, Transform t) {
   Transformed out{c, ""};
   Case& m = out.c;
+  // The case as it is, with the reason it cannot be transformed.
+  auto unavailable = [&c](std::string reason) { return Transformed{c, std::move(reason)}; };
   switch (t) {
     case Transform::swap:
       std::reverse(m.bodies.begin(), m.bodies.end());
@@ -71,33 +85,22 @@ Transformed transform_case(const Case& c, Transform t) {
       for (BodySpec& b : m.bodies) b.half_extents = permuted(b.half_extents);
       break;
     case Transform::rotation: {
-      for (const BodySpec& b : c.bodies)
-        if (b.shape == Shape::box) {
-          out.unavailable = fmt::format("body '{}' is a box, and a box has no orientation in a scenario (its faces "
-                                        "lie along the axes): only the axis permutation can turn it",
-                                        b.name);
-          out.c = c;
-          return out;
-        }
+      if (const BodySpec* box = first_of_shape(c, Shape::box))
+        return unavailable(fmt::format("body '{}' is a box, and a box has no orientation in a scenario (its faces "
+                                       "lie along the axes): only the axis permutation can turn it",
+                                       box->name));
       const Mat3 r = rotation_matrix();
       rotate_scene(m, [&r](const Vec3& v) { return Vec3(r * v); });
       break;
     }
     case Transform::boost:
-      for (const BodySpec& b : c.bodies)
-        if (b.shape == Shape::plate) {
-          out.unavailable = fmt::format("body '{}' is a plate, which cannot move: a boost holds where no plate is "
-                                        "involved",
-                                        b.name);
-          out.c = c;
-          return out;
-        }
-      if (c.settle_time > 0.0) {
-        out.unavailable = "the settle phase holds the free bodies at rest in the unboosted frame (run.settle_time): "
-                          "a boosted copy cannot say at rest in the moving frame";
-        out.c = c;
-        return out;
-      }
+      if (const BodySpec* plate = first_of_shape(c, Shape::plate))
+        return unavailable(fmt::format("body '{}' is a plate, which cannot move: a boost holds where no plate is "
+                                       "involved",
+                                       plate->name));
+      if (c.settle_time > 0.0)
+        return unavailable("the settle phase holds the free bodies at rest in the unboosted frame (run.settle_time): "
+                           "a boosted copy cannot say at rest in the moving frame");
       for (BodySpec& b : m.bodies) {
         if (b.motion == Motion::fixed) b.motion = Motion::prescribed;
         b.velocity += kBoost;

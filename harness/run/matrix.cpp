@@ -31,12 +31,6 @@ void finish_case(CaseResult& r, const Scenario& s, const Case& c, bool keep_all_
   if (!keep_all_trajectories && !kinds::keeps_trajectory(s, c)) r.run.trajectory = Trajectory{};
 }
 
-// The solver's many-body path has no box and turns every sphere (ParticleSystem holds free spheres and
-// plates): such cases stay on the two-body path.
-bool needs_two_body_path(const Case& c) {
-  return std::any_of(c.bodies.begin(), c.bodies.end(),
-                     [](const BodySpec& b) { return b.shape == Shape::box || b.lock_rotation; });
-}
 
 // The models of a scenario's cases, in their first order: one group (process) each.
 std::vector<NormalModel> models_of(const Scenario& s) {
@@ -155,7 +149,7 @@ std::vector<std::vector<CodeResults>> run_matrix(const std::vector<Scenario>& sc
         const Case& c = scenarios[si].cases[k];
         CaseResult& r = matrix[si][0].results[k];
         const auto start = std::chrono::steady_clock::now();
-        r.run = options.many_body_solver && !needs_two_body_path(c) ? run_solver(c, SolverPath::many_body) : run_solver(c);
+        r.run = options.many_body_solver && many_body_path_holds(c) ? run_solver(c, SolverPath::many_body) : run_solver(c);
         r.run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         finish_case(r, scenarios[si], c);
         if (options.progress) options.progress->done("solver", 1, cost);

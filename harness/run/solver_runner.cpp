@@ -202,6 +202,11 @@ void run_steps(Path& system, const Case& c, RunOutput& out) {
 
 }  // namespace
 
+bool many_body_path_holds(const Case& c) {
+  return std::none_of(c.bodies.begin(), c.bodies.end(),
+                      [](const BodySpec& b) { return b.shape == Shape::box || b.lock_rotation; });
+}
+
 // A bed in a container has too many bodies for System's every-pair loop; everything else runs through it.
 RunOutput run_solver(const Case& c) {
   return run_solver(c, c.container ? SolverPath::many_body : SolverPath::two_body);

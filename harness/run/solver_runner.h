@@ -19,6 +19,9 @@ RunOutput run_solver(const Case& c);
 // through both, bit for bit; the many-body path has no box.
 enum class SolverPath { two_body, many_body };
 RunOutput run_solver(const Case& c, SolverPath path, int threads = 1);
+// Whether the many-body path can hold `c`: ParticleSystem has spheres and plates only, and turns
+// every sphere (no box, no locked rotation).
+bool many_body_path_holds(const Case& c);
 
 // What the solver is given for each contact type of `c` (given.h): its own pair laws
 // (solver::make_pair_law), the common definitions being the solver's. Throws what make_pair_law throws.
